@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.21)
+project(thmc VERSION 0.1.0 DESCRIPTION "THMC bond contact model for methane-hydrate-bearing sediments"
+        LANGUAGES CXX)
+
+# Everything but the library itself is built by default only when thmc is the top-level project.
+option(THMC_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(THMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(THMC_BUILD_EXAMPLES "Build the examples (reference DEM)" ${PROJECT_IS_TOP_LEVEL})
+option(THMC_BUILD_PYTHON "Build the pybind11 extension module" OFF)
+option(THMC_INSTALL "Generate the install and package-config rules" ${PROJECT_IS_TOP_LEVEL})
+option(THMC_WERROR "Treat warnings as errors in thmc's own targets" ${PROJECT_IS_TOP_LEVEL})
+option(THMC_SANITIZE "Build thmc's own targets with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+
+# ---- the library: one header-only INTERFACE target ---------------------------------------------
+add_library(thmc INTERFACE)
+add_library(thmc::thmc ALIAS thmc)
+target_include_directories(thmc INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(thmc INTERFACE cxx_std_17)
+
+# ---- flags for thmc's own targets (tests, benchmarks, examples); never exported ------------------
+add_library(thmc_project_options INTERFACE)
+target_compile_options(thmc_project_options INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${THMC_WERROR}>:-Werror>)
+if(THMC_SANITIZE)
+  target_compile_options(thmc_project_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(thmc_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(THMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(THMC_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(THMC_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()
+if(THMC_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
+
+# ---- install + package config: find_package(thmc) gives thmc::thmc -------------------------------
+if(THMC_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(THMC_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/thmc)  # arch-independent: header-only
+  install(TARGETS thmc EXPORT thmcTargets)
+  install(DIRECTORY include/thmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT thmcTargets NAMESPACE thmc:: DESTINATION ${THMC_CMAKE_DIR})
+  configure_package_config_file(cmake/thmcConfig.cmake.in ${PROJECT_BINARY_DIR}/thmcConfig.cmake
+    INSTALL_DESTINATION ${THMC_CMAKE_DIR})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/thmcConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${PROJECT_BINARY_DIR}/thmcConfig.cmake ${PROJECT_BINARY_DIR}/thmcConfigVersion.cmake
+    DESTINATION ${THMC_CMAKE_DIR})
+endif()

@@ -1,0 +1,74 @@
+// thmc: the exception thrown by checked (host) entry points on invalid input.
+//
+// Every message names the parameter, its value and unit, and the requirement, e.g.
+//   "thmc: invalid temperature T = -1 K (must be > 0)".
+// thmc::invalid_argument derives from std::invalid_argument (pybind11 turns it into ValueError).
+// Kernels never throw: they are noexcept and trust input validated once.
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace thmc {
+
+class invalid_argument : public std::invalid_argument {
+public:
+  invalid_argument(std::string parameter, long double value, const std::string& message)
+      : std::invalid_argument(message), parameter_(std::move(parameter)), value_(value) {}
+  /// Name of the offending parameter, as in the message.
+  const std::string& parameter() const noexcept { return parameter_; }
+  /// The rejected value.
+  long double value() const noexcept { return value_; }
+
+private:
+  std::string parameter_;
+  long double value_;
+};
+
+namespace detail {
+
+[[noreturn]] inline void throw_invalid(const char* parameter, long double value, const char* unit,
+                                       const std::string& requirement) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "thmc: invalid " << parameter << " = " << value;
+  if (unit != nullptr && unit[0] != '\0') os << ' ' << unit;
+  os << " (" << requirement << ')';
+  throw invalid_argument(parameter, value, os.str());
+}
+
+template <class Real>
+void require_finite(const char* parameter, Real value, const char* unit) {
+  if (!std::isfinite(value)) throw_invalid(parameter, value, unit, "must be finite");
+}
+
+template <class Real>
+void require_positive(const char* parameter, Real value, const char* unit) {
+  require_finite(parameter, value, unit);
+  if (!(value > Real(0))) throw_invalid(parameter, value, unit, "must be > 0");
+}
+
+template <class Real>
+void require_non_negative(const char* parameter, Real value, const char* unit) {
+  require_finite(parameter, value, unit);
+  if (!(value >= Real(0))) throw_invalid(parameter, value, unit, "must be >= 0");
+}
+
+/// lo <= value <= hi (closed) or lo < value <= hi when lo_open.
+template <class Real>
+void require_in_range(const char* parameter, Real value, Real lo, Real hi, const char* unit,
+                      bool lo_open = false) {
+  require_finite(parameter, value, unit);
+  const bool ok = (lo_open ? value > lo : value >= lo) && value <= hi;
+  if (!ok) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "must be in " << (lo_open ? '(' : '[') << lo << ", " << hi << ']';
+    throw_invalid(parameter, value, unit, os.str());
+  }
+}
+
+}  // namespace detail
+}  // namespace thmc

@@ -1,0 +1,152 @@
+// thmc: bracketed scalar root finders (bisection, safeguarded Newton, Brent).
+//
+// All solvers take a bracket [lo, hi] with f(lo) and f(hi) of opposite sign (or zero), a
+// relative tolerance on x and an iteration budget, and return a RootResult: the root, the final
+// bracket, the function evaluations used and a status. They never throw (usable in kernels);
+// a bad bracket comes back as RootStatus::not_bracketed.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "thmc/config.hpp"
+
+namespace thmc::math {
+
+enum class RootStatus { converged, max_iterations, not_bracketed };
+
+template <class Real>
+struct RootResult {
+  Real root;            ///< best estimate of the root
+  Real lo, hi;          ///< final bracket (lo <= root <= hi)
+  int evaluations;      ///< calls of f (and f') made
+  RootStatus status;
+  THMC_HD bool converged() const noexcept { return status == RootStatus::converged; }
+};
+
+namespace detail {
+template <class Real>
+THMC_HD inline bool bracket_small(Real lo, Real hi, Real rel_tol) noexcept {
+  const Real scale = std::fmax(std::fabs(lo), std::fabs(hi));
+  return (hi - lo) <= rel_tol * scale + std::numeric_limits<Real>::min();
+}
+template <class Real>
+THMC_HD inline bool opposite_or_zero(Real a, Real b) noexcept {
+  return (a <= Real(0) && b >= Real(0)) || (a >= Real(0) && b <= Real(0));
+}
+}  // namespace detail
+
+/// Plain bisection: f(lo), f(hi) of opposite sign. Stops when hi - lo <= rel_tol * max(|lo|,|hi|).
+template <class Real, class F>
+THMC_HD RootResult<Real> bisect(F&& f, Real lo, Real hi, Real rel_tol, int max_evaluations) noexcept {
+  Real flo = f(lo), fhi = f(hi);
+  int n = 2;
+  if (!detail::opposite_or_zero(flo, fhi)) return {lo, lo, hi, n, RootStatus::not_bracketed};
+  if (flo == Real(0)) return {lo, lo, lo, n, RootStatus::converged};
+  if (fhi == Real(0)) return {hi, hi, hi, n, RootStatus::converged};
+  while (!detail::bracket_small(lo, hi, rel_tol)) {
+    if (n >= max_evaluations) return {lo + (hi - lo) / 2, lo, hi, n, RootStatus::max_iterations};
+    const Real mid = lo + (hi - lo) / 2;
+    if (mid <= lo || mid >= hi) break;  // bracket at floating-point resolution
+    const Real fm = f(mid);
+    ++n;
+    if (fm == Real(0)) return {mid, mid, mid, n, RootStatus::converged};
+    if ((fm < Real(0)) == (flo < Real(0))) {
+      lo = mid;
+      flo = fm;
+    } else {
+      hi = mid;
+    }
+  }
+  return {lo + (hi - lo) / 2, lo, hi, n, RootStatus::converged};
+}
+
+/// Newton's method kept inside a bracket: fdf(x, f, df) sets f(x) and f'(x). A step that leaves the
+/// bracket (or does not halve it fast enough) is replaced by a bisection step.
+/// Stops when the step is below rel_tol * |x| or f == 0.
+template <class Real, class FdF>
+THMC_HD RootResult<Real> newton_bracketed(FdF&& fdf, Real lo, Real hi, Real x0, Real rel_tol,
+                                          int max_evaluations) noexcept {
+  Real flo, fhi, d;
+  fdf(lo, flo, d);
+  fdf(hi, fhi, d);
+  int n = 2;
+  if (!detail::opposite_or_zero(flo, fhi)) return {lo, lo, hi, n, RootStatus::not_bracketed};
+  if (flo == Real(0)) return {lo, lo, lo, n, RootStatus::converged};
+  if (fhi == Real(0)) return {hi, hi, hi, n, RootStatus::converged};
+  const bool rising = fhi > Real(0);
+  Real x = (x0 > lo && x0 < hi) ? x0 : lo + (hi - lo) / 2;
+  Real previous_step = hi - lo;
+  while (n < max_evaluations) {
+    Real fx, dfx;
+    fdf(x, fx, dfx);
+    ++n;
+    if (fx == Real(0)) return {x, x, x, n, RootStatus::converged};
+    if ((fx > Real(0)) == rising) hi = x; else lo = x;
+    const Real newton_step = fx / dfx;
+    if (std::fabs(newton_step) <= rel_tol * std::fabs(x))
+      return {x - newton_step, lo, hi, n, RootStatus::converged};
+    Real next = x - newton_step;
+    // Bisect when Newton leaves the bracket (NaN and infinite steps included) or does not at
+    // least halve the previous step (Numerical Recipes' rtsafe rule).
+    if (!(next > lo && next < hi) || std::fabs(next - x) > Real(0.5) * std::fabs(previous_step))
+      next = lo + (hi - lo) / 2;
+    previous_step = next - x;
+    x = next;
+    if (std::fabs(previous_step) <= rel_tol * std::fabs(x) || detail::bracket_small(lo, hi, rel_tol))
+      return {x, lo, hi, n, RootStatus::converged};
+  }
+  return {x, lo, hi, n, RootStatus::max_iterations};
+}
+
+/// Brent's method (inverse quadratic interpolation, secant, bisection), Brent (1973) ch. 4.
+template <class Real, class F>
+THMC_HD RootResult<Real> brent(F&& f, Real lo, Real hi, Real rel_tol, int max_evaluations) noexcept {
+  Real a = lo, b = hi, fa = f(a), fb = f(b);
+  int n = 2;
+  if (!detail::opposite_or_zero(fa, fb)) return {lo, lo, hi, n, RootStatus::not_bracketed};
+  if (fa == Real(0)) return {a, a, a, n, RootStatus::converged};
+  if (fb == Real(0)) return {b, b, b, n, RootStatus::converged};
+  Real c = a, fc = fa, d = b - a, e = d;
+  const Real eps = std::numeric_limits<Real>::epsilon();
+  while (true) {
+    if ((fb > Real(0)) == (fc > Real(0))) {
+      c = a; fc = fa; d = b - a; e = d;
+    }
+    if (std::fabs(fc) < std::fabs(fb)) {
+      a = b; b = c; c = a;
+      fa = fb; fb = fc; fc = fa;
+    }
+    const Real tol = Real(2) * eps * std::fabs(b) + Real(0.5) * rel_tol * std::fabs(b) +
+                     std::numeric_limits<Real>::min();
+    const Real m = Real(0.5) * (c - b);
+    const Real blo = b < c ? b : c, bhi = b < c ? c : b;
+    if (std::fabs(m) <= tol || fb == Real(0)) return {b, blo, bhi, n, RootStatus::converged};
+    if (n >= max_evaluations) return {b, blo, bhi, n, RootStatus::max_iterations};
+    if (std::fabs(e) < tol || std::fabs(fa) <= std::fabs(fb)) {
+      d = m; e = m;  // bisection
+    } else {
+      Real p, q, s = fb / fa;
+      if (a == c) {  // secant
+        p = Real(2) * m * s;
+        q = Real(1) - s;
+      } else {  // inverse quadratic interpolation
+        const Real qa = fa / fc, r = fb / fc;
+        p = s * (Real(2) * m * qa * (qa - r) - (b - a) * (r - Real(1)));
+        q = (qa - Real(1)) * (r - Real(1)) * (s - Real(1));
+      }
+      if (p > Real(0)) q = -q; else p = -p;
+      if (Real(2) * p < std::fmin(Real(3) * m * q - std::fabs(tol * q), std::fabs(e * q))) {
+        e = d; d = p / q;
+      } else {
+        d = m; e = m;
+      }
+    }
+    a = b; fa = fb;
+    b += std::fabs(d) > tol ? d : (m > Real(0) ? tol : -tol);
+    fb = f(b);
+    ++n;
+  }
+}
+
+}  // namespace thmc::math

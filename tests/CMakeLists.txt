@@ -1,0 +1,42 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test source: tests/<group>/<name>_test.cpp -> thmc_<group>_<name>_test.
+file(GLOB_RECURSE THMC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER THMC_TEST_SOURCES EXCLUDE REGEX "/consumer/")
+foreach(source IN LISTS THMC_TEST_SOURCES)
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  string(REGEX REPLACE "\\.cpp$" "" name ${rel})
+  string(REPLACE "/" "_" name "thmc_${name}")
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE thmc::thmc thmc_project_options GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# Two translation units including every public header, linked together: catches a missing `inline`.
+add_executable(thmc_odr_test odr/odr_a.cpp odr/odr_b.cpp)
+target_link_libraries(thmc_odr_test PRIVATE thmc::thmc thmc_project_options GTest::gtest_main)
+gtest_discover_tests(thmc_odr_test DISCOVERY_MODE PRE_TEST)
+
+# Consumer projects: one through find_package on an installed tree, one through add_subdirectory.
+if(THMC_INSTALL)
+  set(prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix)
+  add_test(NAME consumer_install
+    COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
+  set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP thmc_installed)
+  add_test(NAME consumer_find_package
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+      ${CMAKE_CURRENT_SOURCE_DIR}/consumer/find_package ${CMAKE_CURRENT_BINARY_DIR}/consumer/find_package
+      --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      --test-command thmc_consumer)
+  set_tests_properties(consumer_find_package PROPERTIES FIXTURES_REQUIRED thmc_installed)
+endif()
+add_test(NAME consumer_add_subdirectory
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+    ${CMAKE_CURRENT_SOURCE_DIR}/consumer/add_subdirectory
+    ${CMAKE_CURRENT_BINARY_DIR}/consumer/add_subdirectory
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options -DTHMC_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    --test-command thmc_consumer)

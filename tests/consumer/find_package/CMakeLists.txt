@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(thmc_consumer_find_package LANGUAGES CXX)
+find_package(thmc 0.1 REQUIRED)
+add_executable(thmc_consumer ../consumer.cpp)
+target_link_libraries(thmc_consumer PRIVATE thmc::thmc)

@@ -1,0 +1,7 @@
+// First of two translation units that include every public header (see odr_b.cpp).
+#include <thmc/thmc.hpp>
+
+int odr_b_answer();
+#include <gtest/gtest.h>
+
+TEST(Odr, TwoTranslationUnitsLinkTogether) { EXPECT_EQ(odr_b_answer(), 42); }

@@ -1,0 +1,5 @@
+// Second translation unit: a non-inline function defined in a header breaks this link.
+#include <thmc/thmc.hpp>
+#include <thmc/bond.hpp>
+
+int odr_b_answer() { return 42; }
