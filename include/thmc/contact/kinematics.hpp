@@ -1,0 +1,85 @@
+// thmc: contact frame and relative motion of a sphere pair, from what every DEM host has.
+#pragma once
+
+#include "thmc/config.hpp"
+#include "thmc/math/vec3.hpp"
+
+namespace thmc {
+
+/// Positions (m), velocities (m/s), angular velocities (rad/s) and radii (m) of spheres i and j.
+template <class Real>
+struct PairKinematics {
+  Vec3<Real> position_i, position_j;
+  Vec3<Real> velocity_i, velocity_j;
+  Vec3<Real> angular_velocity_i, angular_velocity_j;
+  Real radius_i, radius_j;
+};
+
+/// Contact frame and relative motion of i with respect to j, evaluated at a common contact point
+/// (the middle of the gap or overlap), so a rigid motion of the pair produces no relative motion.
+template <class Real>
+struct ContactFrame {
+  Vec3<Real> normal;        ///< unit normal from i to j
+  Real distance;            ///< centre distance (m)
+  Real gap;                 ///< surface gap = distance - r_i - r_j (m); < 0 when the spheres overlap
+  Real lever_i, lever_j;    ///< distance from each centre to the contact point (m)
+  Real approach_rate;       ///< (v_i - v_j) . n: rate of compression (m/s), > 0 when closing
+  Vec3<Real> tangential_velocity;  ///< tangential velocity of i relative to j at the contact point (m/s)
+  Vec3<Real> rolling_rate;  ///< tangential part of w_i - w_j (rad/s)
+  Real twisting_rate;       ///< (w_i - w_j) . n (rad/s)
+  Real mean_spin;           ///< (w_i + w_j) . n / 2: spin of the pair about the normal (rad/s)
+};
+
+/// Builds the contact frame. Precondition: centres distinct.
+template <class Real>
+THMC_HD inline ContactFrame<Real> contact_frame(const PairKinematics<Real>& k) noexcept {
+  ContactFrame<Real> f;
+  const Vec3<Real> d = k.position_j - k.position_i;
+  f.distance = norm(d);
+  THMC_ASSERT(f.distance > Real(0));
+  f.normal = d * (Real(1) / f.distance);
+  f.gap = f.distance - k.radius_i - k.radius_j;
+  f.lever_i = k.radius_i + f.gap / 2;
+  f.lever_j = k.radius_j + f.gap / 2;
+  const Vec3<Real>& n = f.normal;
+  const Vec3<Real> dv = k.velocity_i - k.velocity_j;
+  const Vec3<Real> v_rel =
+      dv + cross(k.angular_velocity_i * f.lever_i + k.angular_velocity_j * f.lever_j, n);
+  f.approach_rate = dot(dv, n);
+  f.tangential_velocity = v_rel - n * dot(v_rel, n);
+  const Vec3<Real> w_rel = k.angular_velocity_i - k.angular_velocity_j;
+  f.twisting_rate = dot(w_rel, n);
+  f.rolling_rate = w_rel - n * f.twisting_rate;
+  f.mean_spin = dot(k.angular_velocity_i + k.angular_velocity_j, n) / 2;
+  return f;
+}
+
+/// Carries a tangential history vector from the previous contact frame into the current one:
+/// the smallest rotation taking the old normal onto the new, then the pair's spin about the new
+/// normal over dt. A rotation, not a projection, so the magnitude is kept; the rounding-level
+/// normal component left by the rotation is removed (a second-order change of magnitude).
+template <class Real>
+THMC_HD inline Vec3<Real> carry_tangential(const Vec3<Real>& history, const Vec3<Real>& old_normal,
+                                           const ContactFrame<Real>& f, Real dt) noexcept {
+  Vec3<Real> v = rotate_onto(history, old_normal, f.normal);
+  const Real angle = f.mean_spin * dt;
+  if (angle != Real(0)) {
+    // v + ((cos a - 1) v + sin a (n x v)): the update is added to v, so rounding does not bias the
+    // magnitude step after step. cos a - 1 = -2 sin^2(a/2); Taylor series for the small angles of a
+    // DEM step (truncation below 1e-20 for |a| < 1e-3 rad).
+    const Real a2 = angle * angle;
+    Real cos_minus_1, sin_a;
+    if (a2 < Real(1e-6)) {
+      cos_minus_1 = -a2 * (Real(0.5) - a2 / 24);
+      sin_a = angle * (Real(1) - a2 / 6 + a2 * a2 / 120);
+    } else {
+      const Real h = std::sin(angle / 2);
+      cos_minus_1 = Real(-2) * h * h;
+      sin_a = std::sin(angle);
+    }
+    v += v * cos_minus_1 + cross(f.normal, v) * sin_a;  // v tangential: no axial term
+  }
+  return v - f.normal * dot(v, f.normal);
+}
+
+}  // namespace thmc

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Sets up (Debian packages) and runs every test: the C++ suite in a -Werror Release build and in a
+# Debug build under AddressSanitizer + UndefinedBehaviorSanitizer, then the Python tests.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+.ci/install-deps
+jobs="${THMC_JOBS:-$(nproc)}"
+
+echo "== C++: Release, -Werror"
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON
+cmake --build build/release -j"$jobs"
+ctest --test-dir build/release --output-on-failure -j"$jobs"
+
+echo "== C++: Debug, AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DTHMC_SANITIZE=ON -DTHMC_WERROR=ON \
+      -DTHMC_BUILD_BENCHMARKS=OFF -DTHMC_BUILD_EXAMPLES=OFF
+cmake --build build/asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/asan --output-on-failure -j"$jobs"
+
+if [ -f python/pyproject.toml ] || [ -f pyproject.toml ]; then
+  echo "== Python"
+  python/setup_venv.sh
+  .venv/bin/python -m pytest -q python/tests
+fi
+echo "== all tests passed"
