@@ -20,6 +20,7 @@
 #include "thmc/contact/particle.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/error.hpp"
+#include "thmc/hydrate/properties.hpp"
 #include "thmc/math/vec3.hpp"
 
 namespace thmc {
@@ -145,6 +146,7 @@ struct ContactModel {
     const bool first = dot(old.normal, old.normal) == Real(0);
     const Vec3<Real> old_normal = first ? n : old.normal;
     s.normal = n;
+    const HistoryRotation<Real> rot = history_rotation(old_normal, f, dt);
 
     // Particle part (Table 2 top): acts only while the spheres overlap; its history resets otherwise.
     Real particle_normal = Real(0);
@@ -154,12 +156,12 @@ struct ContactModel {
       const ParticleStiffness<Real> k = particle_stiffness(params.particle, kin.radius_i, kin.radius_j);
       particle_normal = k.normal * (-f.gap);
       s.particle_shear_force = cap_magnitude(
-          carry_tangential(old.particle_shear_force, old_normal, f, dt) - f.tangential_velocity * (k.shear * dt),
+          rotate_history(rot, old.particle_shear_force) - f.tangential_velocity * (k.shear * dt),
           sliding_limit(params.particle, particle_normal));
       shear = s.particle_shear_force;
       if constexpr (has_rolling) {
         s.particle_rolling_moment = cap_magnitude(
-            carry_tangential(old.particle_rolling_moment, old_normal, f, dt) - f.rolling_rate * (k.rolling * dt),
+            rotate_history(rot, old.particle_rolling_moment) - f.rolling_rate * (k.rolling * dt),
             rolling_limit(params.particle, particle_normal, k.contact_radius));
         torque_i += s.particle_rolling_moment;
       }
@@ -183,11 +185,11 @@ struct ContactModel {
         const Real shear_factor = Real(1) / (Real(2) * (Real(1) + params.bond_poisson_ratio));
         const Real twist_factor = Real(1) / (Real(1) + params.bond_poisson_ratio);
         s.bond_normal_force = old.bond_normal_force + b.normal_stiffness * f.approach_rate * dt;
-        s.bond_shear_force = carry_tangential(old.bond_shear_force, old_normal, f, dt) -
+        s.bond_shear_force = rotate_history(rot, old.bond_shear_force) -
                              f.tangential_velocity * (b.normal_stiffness * shear_factor * dt);
         Real rolling2 = Real(0), twisting2 = Real(0);
         if constexpr (has_rolling) {
-          s.bond_rolling_moment = carry_tangential(old.bond_rolling_moment, old_normal, f, dt) -
+          s.bond_rolling_moment = rotate_history(rot, old.bond_rolling_moment) -
                                   f.rolling_rate * (b.rolling_stiffness * dt);
           rolling2 = dot(s.bond_rolling_moment, s.bond_rolling_moment);
         }
@@ -237,6 +239,29 @@ struct ContactModel {
     clear_bond_history(s);
     if constexpr (has_environment_updates) s.bond_youngs_modulus = youngs_modulus;
     (void)youngs_modulus;
+    return s;
+  }
+
+  /// Follows a change of temperature, pore pressure or salinity (feature::environment_updates):
+  /// stiffnesses scale with the new E_b (the bond geometry is unchanged), resistances become
+  /// sigma A_b with the new strengths. The bond's forces carry over; an intact bond whose new
+  /// envelope no longer holds them fails at the next step. Pure: returns the updated state.
+  THMC_HD static State update_environment(const State& old, const HydrateProperties<Real>& hydrate) noexcept {
+    static_assert(has_environment_updates,
+                  "thmc::ContactModel::update_environment needs feature::environment_updates");
+    State s = old;
+    if constexpr (has_environment_updates) {
+      if (s.bond_status != BondStatus::none && s.bond_youngs_modulus > Real(0)) {
+        const Real scale = hydrate.youngs_modulus / s.bond_youngs_modulus;
+        s.bond.normal_stiffness *= scale;
+        s.bond.rolling_stiffness *= scale;
+      }
+      s.bond_youngs_modulus = hydrate.youngs_modulus;
+      const BondResistances<Real> r = unchecked::bond_resistances(
+          hydrate.tensile_strength, hydrate.compressive_strength, s.bond.bond_radius);  // eqs. 6a,b
+      s.bond.tensile_resistance = r.tensile;
+      s.bond.compressive_resistance = r.compressive;
+    }
     return s;
   }
 
