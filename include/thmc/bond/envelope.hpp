@@ -61,6 +61,8 @@ THMC_HD Real envelope_discriminant(Real normal_force, const BondResistances<Real
   return Real(4) * (r.tensile + normal_force) * (r.compressive - normal_force);
 }
 
+}  // namespace unchecked
+
 namespace detail {
 template <class Real>
 THMC_HD Real envelope_root(Real normal_force, const BondResistances<Real>& r) noexcept {
@@ -84,6 +86,8 @@ THMC_HD EnvelopeTerms<Real> envelope_terms(Real normal_force, Real shear_force_s
           twisting_weight * twisting_moment_squared, rb2 * unchecked::envelope_discriminant(normal_force, r)};
 }
 }  // namespace detail
+
+namespace unchecked {
 
 /// R_s,b = 0.145 sqrt(S) (N), eq. 7; 0 at and beyond the tips.
 template <class Real>

@@ -77,6 +77,8 @@ THMC_HD SaturationResult<Real> hydrate_saturation(ForwardIt first, ForwardIt las
   return {volume / void_volume, volume, bonded};
 }
 
+}  // namespace unchecked
+
 namespace detail {
 
 /// S_MH(lambda) - target for the bracketed solver, with the accepted band |.| <= tolerance mapped
@@ -117,6 +119,8 @@ struct SaturationResidual {
 };
 
 }  // namespace detail
+
+namespace unchecked {
 
 /// lambda in (0, 1] with S_MH(lambda) = target_saturation to within `tolerance` (absolute, on S_MH),
 /// by Brent's method on [0, 1] (math/roots.hpp). `iterations` counts passes over the pairs

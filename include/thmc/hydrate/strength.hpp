@@ -119,6 +119,8 @@ THMC_HD inline Real tensile_residual(Real temperature, Real pressure, Real salin
   return pressure - s - strength;
 }
 
+}  // namespace unchecked
+
 namespace detail {
 
 // Eq. 23 in closed form: the zone of P first, then (only below T0(w), from Zone I) Zone II.
@@ -162,6 +164,8 @@ THMC_HD inline TensileSolution<Real> tensile_closed_form(Real temperature, Real 
 }
 
 }  // namespace detail
+
+namespace unchecked {
 
 /// Bond tensile strength by eq. 23 (second line) with the chosen solver [Pa]; s and the iterations used too.
 template <class Real>
