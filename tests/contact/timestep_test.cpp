@@ -29,7 +29,7 @@ TEST(TimeStep, BondedPairOscillatesAtTheAnalyticFrequency) {
   const double mu = p.mass_i * p.mass_j / (p.mass_i + p.mass_j), omega = std::sqrt(kn / mu);
   const double dt = 0.02 / omega;  // 314 steps per period
   p.k.velocity_j = {1e-4, 0, 0};   // axial: only the normal mode
-  p.evaluate(dt);
+  p.evaluate(0.0);
   // Count upward zero crossings of the extension over many periods.
   double previous = 0, first = -1, last = -1;
   int crossings = 0;
@@ -62,7 +62,7 @@ double max_speed(double kn, double kr, double gap, double factor, int steps, dou
   p.k.velocity_j = {-0.5e-6, 1e-6, 0.7e-6};
   p.k.angular_velocity_i = {0.03, -0.01, 0.02};
   p.k.angular_velocity_j = {-0.02, 0.015, 0.01};
-  p.evaluate(dt);
+  p.evaluate(0.0);
   double vmax = 0;
   for (int s = 0; s < steps; ++s) {
     p.advance(dt);

@@ -29,7 +29,8 @@ struct VerletPair {
     inertia_j = 0.4 * mass_j * rj * rj;
   }
 
-  /// Forces at the current positions with the current (half-step) velocities.
+  /// Forces at the current positions; the springs advance by the current (half-step) velocities
+  /// over dt (dt = 0: initial forces, no increment).
   void evaluate(double dt) {
     const auto r = Model::step(params, state, k, dt, step_index++);
     state = r.state;
@@ -43,7 +44,7 @@ struct VerletPair {
     k.angular_velocity_j += forces.torque_j * (h / inertia_j);
   }
 
-  /// One step: kick dt/2, drift dt, forces, kick dt/2. Call evaluate(dt) once before the first step.
+  /// One step: kick dt/2, drift dt, forces, kick dt/2. Call evaluate(0) once before the first step.
   void advance(double dt) {
     kick(dt / 2);
     k.position_i += k.velocity_i * dt;

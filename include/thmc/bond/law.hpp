@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "thmc/bond/envelope.hpp"
+#include "thmc/bond/properties.hpp"
 #include "thmc/config.hpp"
 #include "thmc/contact/kinematics.hpp"
 #include "thmc/contact/particle.hpp"
@@ -37,18 +38,6 @@ inline constexpr unsigned all = full | environment_updates;
 }  // namespace feature
 
 enum class BondStatus : std::uint8_t { none = 0, intact = 1, broken = 2 };
-
-/// Per-bond constants, fixed at bond creation (stiffness from the bond geometry, resistances from
-/// the hydrate strengths); with feature::environment_updates they follow T, P, w through
-/// ContactModel::update_environment.
-template <class Real>
-struct BondProperties {
-  Real normal_stiffness;        ///< K_nb (N/m)
-  Real rolling_stiffness;       ///< K_rb (N m/rad)
-  Real tensile_resistance;      ///< R_nt = sigma_t A_b (N)
-  Real compressive_resistance;  ///< R_nc = sigma_c A_b (N)
-  Real bond_radius;             ///< R_b (m)
-};
 
 /// Run-constant parameters of the contact law, validated once with validate().
 template <class Real>
@@ -135,7 +124,9 @@ struct ContactModel {
   };
 
   /// One explicit step: old state in, forces and new state out. Pure and noexcept.
-  /// step_index is recorded as the breakage step if the bond fails in this step.
+  /// The incremental springs advance by the kinematics' velocities over dt, so dt is the time since
+  /// the previous call for this contact (leapfrog: x_n with v_{n-1/2}); pass dt = 0 for an initial
+  /// force evaluation. step_index is recorded as the breakage step if the bond fails in this step.
   THMC_HD static StepResult step(const ContactParameters<Real>& params, const State& old,
                                  const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) noexcept {
     StepResult r{};

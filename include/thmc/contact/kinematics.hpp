@@ -54,32 +54,58 @@ THMC_HD inline ContactFrame<Real> contact_frame(const PairKinematics<Real>& k) n
   return f;
 }
 
-/// Carries a tangential history vector from the previous contact frame into the current one:
-/// the smallest rotation taking the old normal onto the new, then the pair's spin about the new
-/// normal over dt. A rotation, not a projection, so the magnitude is kept; the rounding-level
-/// normal component left by the rotation is removed (a second-order change of magnitude).
+/// The rotation that carries tangential history vectors from the previous contact frame into the
+/// current one: the smallest rotation taking the old normal a onto the new normal b, then the
+/// pair's spin about b over dt. A rotation, not a projection, so magnitudes are kept. Built once
+/// per step, applied to every history vector of the contact.
+template <class Real>
+struct HistoryRotation {
+  Vec3<Real> normal_sum;  ///< a + b
+  Real tilt_scale;        ///< 1 / (1 + a . b)
+  Vec3<Real> normal;      ///< b, the new normal
+  Real cos_minus_1;       ///< cos(spin angle) - 1
+  Real sin_spin;          ///< sin(spin angle)
+};
+
+template <class Real>
+THMC_HD inline HistoryRotation<Real> history_rotation(const Vec3<Real>& old_normal, const ContactFrame<Real>& f,
+                                                      Real dt) noexcept {
+  HistoryRotation<Real> r;
+  r.normal_sum = old_normal + f.normal;
+  r.tilt_scale = Real(1) / (Real(1) + dot(old_normal, f.normal));
+  r.normal = f.normal;
+  // cos a - 1 = -2 sin^2(a/2) and sin a; Taylor series for the small angles of a DEM step
+  // (truncation below 1e-20 for |a| < 1e-3 rad).
+  const Real angle = f.mean_spin * dt;
+  const Real a2 = angle * angle;
+  if (a2 < Real(1e-6)) {
+    r.cos_minus_1 = -a2 * (Real(0.5) - a2 / 24);
+    r.sin_spin = angle * (Real(1) - a2 / 6 + a2 * a2 / 120);
+  } else {
+    const Real h = std::sin(angle / 2);
+    r.cos_minus_1 = Real(-2) * h * h;
+    r.sin_spin = std::sin(angle);
+  }
+  return r;
+}
+
+/// Applies the rotation to a history vector v tangential to the old normal a. The smallest
+/// rotation taking a onto b is R = I - (a + b)(a + b)^T / (1 + a.b) + 2 b a^T, which for v . a = 0
+/// is v - (b . v) / (1 + a.b) (a + b); the spin then adds (cos - 1) v + sin (b x v). Both stages add
+/// a small update to v, so rounding does not bias the magnitude step after step; the
+/// rounding-level normal component left over is removed.
+template <class Real>
+THMC_HD inline Vec3<Real> rotate_history(const HistoryRotation<Real>& r, Vec3<Real> v) noexcept {
+  v -= r.normal_sum * (dot(r.normal, v) * r.tilt_scale);
+  v += v * r.cos_minus_1 + cross(r.normal, v) * r.sin_spin;
+  return v - r.normal * dot(v, r.normal);
+}
+
+/// Carries one tangential history vector into the current frame (see HistoryRotation).
 template <class Real>
 THMC_HD inline Vec3<Real> carry_tangential(const Vec3<Real>& history, const Vec3<Real>& old_normal,
                                            const ContactFrame<Real>& f, Real dt) noexcept {
-  Vec3<Real> v = rotate_onto(history, old_normal, f.normal);
-  const Real angle = f.mean_spin * dt;
-  if (angle != Real(0)) {
-    // v + ((cos a - 1) v + sin a (n x v)): the update is added to v, so rounding does not bias the
-    // magnitude step after step. cos a - 1 = -2 sin^2(a/2); Taylor series for the small angles of a
-    // DEM step (truncation below 1e-20 for |a| < 1e-3 rad).
-    const Real a2 = angle * angle;
-    Real cos_minus_1, sin_a;
-    if (a2 < Real(1e-6)) {
-      cos_minus_1 = -a2 * (Real(0.5) - a2 / 24);
-      sin_a = angle * (Real(1) - a2 / 6 + a2 * a2 / 120);
-    } else {
-      const Real h = std::sin(angle / 2);
-      cos_minus_1 = Real(-2) * h * h;
-      sin_a = std::sin(angle);
-    }
-    v += v * cos_minus_1 + cross(f.normal, v) * sin_a;  // v tangential: no axial term
-  }
-  return v - f.normal * dot(v, f.normal);
+  return rotate_history(history_rotation(old_normal, f, dt), history);
 }
 
 }  // namespace thmc

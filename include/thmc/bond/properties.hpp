@@ -1,0 +1,72 @@
+// thmc: the constants of one bond, from its geometry at formation and the hydrate properties of
+// its environment (stiffness: Table 2 bottom; resistances: eqs. 6a,b).
+#pragma once
+
+#include "thmc/bond/envelope.hpp"
+#include "thmc/bond/geometry.hpp"
+#include "thmc/bond/stiffness.hpp"
+#include "thmc/config.hpp"
+#include "thmc/error.hpp"
+#include "thmc/hydrate/properties.hpp"
+
+namespace thmc {
+
+/// Per-bond constants used every step by the contact law.
+template <class Real>
+struct BondProperties {
+  Real normal_stiffness;        ///< K_nb (N/m)
+  Real rolling_stiffness;       ///< K_rb (N m/rad)
+  Real tensile_resistance;      ///< R_nt = sigma_t A_b (N)
+  Real compressive_resistance;  ///< R_nc = sigma_c A_b (N)
+  Real bond_radius;             ///< R_b (m)
+};
+
+/// Scene-wide bond parameters (paper Table 3 defaults).
+template <class Real>
+struct BondParameters {
+  Real radius_multiplier = Real(0.9);      ///< lambda (-), R_b = lambda min(r1, r2); from S_MH (eq. 14)
+  Real critical_slenderness = Real(0.05);  ///< m_cri (-): a bond forms where g <= m_cri w_MH
+  Real slenderness_floor = Real(0.05);     ///< m_floor (-): stiffness uses max(m, m_floor) (m <= 0 diverges)
+};
+
+template <class Real>
+void validate(const BondParameters<Real>& p) {
+  detail::require_in_range("bond.radius_multiplier", p.radius_multiplier, Real(0), Real(1), "", true);
+  detail::require_non_negative("bond.critical_slenderness", p.critical_slenderness, "");
+  detail::require_positive("bond.slenderness_floor", p.slenderness_floor, "");
+}
+
+namespace unchecked {
+
+/// Bond constants for a pair of radii r1, r2 (m) at surface gap g (m) when the bond forms.
+template <class Real>
+THMC_HD inline BondProperties<Real> bond_properties(Real r1, Real r2, Real gap, const BondParameters<Real>& bond,
+                                                    const HydrateProperties<Real>& hydrate) noexcept {
+  const Real lambda = bond.radius_multiplier;
+  // The Poisson ratio only enters K_sb, K_tb, which the law derives from K_nb, K_rb itself.
+  const BondStiffness<Real> k =
+      unchecked::bond_stiffness(hydrate.youngs_modulus, Real(0), r1, r2, gap, lambda, bond.slenderness_floor);
+  const Real rb = unchecked::bond_radius(r1, r2, lambda);
+  const BondResistances<Real> r =
+      unchecked::bond_resistances(hydrate.tensile_strength, hydrate.compressive_strength, rb);
+  return {k.normal, k.rolling, r.tensile, r.compressive, rb};
+}
+
+}  // namespace unchecked
+
+/// Checked: radii > 0, centre distance > 0, parameters and hydrate properties valid.
+template <class Real>
+BondProperties<Real> bond_properties(Real r1, Real r2, Real gap, const BondParameters<Real>& bond,
+                                     const HydrateProperties<Real>& hydrate) {
+  validate(bond);
+  detail::require_positive("r1", r1, "m");
+  detail::require_positive("r2", r2, "m");
+  detail::require_finite("gap", gap, "m");
+  if (!(r1 + r2 + gap > Real(0))) detail::throw_invalid("gap", gap, "m", "centre distance r1 + r2 + gap must be > 0");
+  detail::require_positive("hydrate.youngs_modulus", hydrate.youngs_modulus, "Pa");
+  detail::require_non_negative("hydrate.tensile_strength", hydrate.tensile_strength, "Pa");
+  detail::require_non_negative("hydrate.compressive_strength", hydrate.compressive_strength, "Pa");
+  return unchecked::bond_properties(r1, r2, gap, bond, hydrate);
+}
+
+}  // namespace thmc
