@@ -40,3 +40,26 @@ add_test(NAME consumer_add_subdirectory
     --build-generator ${CMAKE_GENERATOR}
     --build-options -DTHMC_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     --test-command thmc_consumer)
+
+# The kernels as CUDA device code: compiled by nvcc when one is found (built, not run; no GPU needed).
+option(THMC_CUDA_CHECK "Compile the device-code check with nvcc when available" ON)
+if(THMC_CUDA_CHECK AND NOT THMC_SANITIZE)
+  if(NOT DEFINED CMAKE_CUDA_COMPILER AND NOT DEFINED ENV{CUDACXX} AND EXISTS /usr/local/cuda/bin/nvcc)
+    set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
+  endif()
+  include(CheckLanguage)
+  check_language(CUDA)
+endif()
+if(THMC_CUDA_CHECK AND NOT THMC_SANITIZE AND CMAKE_CUDA_COMPILER)
+  enable_language(CUDA)
+  add_library(thmc_cuda_device_check OBJECT cuda/device_kernels.cu)
+  target_link_libraries(thmc_cuda_device_check PRIVATE thmc::thmc)
+  set_target_properties(thmc_cuda_device_check PROPERTIES CUDA_STANDARD 17 CUDA_ARCHITECTURES 90
+                        EXCLUDE_FROM_ALL ON)
+  # std::numeric_limits members are constexpr host functions: nvcc needs --expt-relaxed-constexpr.
+  target_compile_options(thmc_cuda_device_check PRIVATE --expt-relaxed-constexpr -Werror all-warnings)
+  add_test(NAME cuda_device_code_builds
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target thmc_cuda_device_check)
+else()
+  message(STATUS "thmc: nvcc not found (or sanitizer build): CUDA device-code check skipped")
+endif()
