@@ -63,3 +63,15 @@ if(THMC_CUDA_CHECK AND NOT THMC_SANITIZE AND CMAKE_CUDA_COMPILER)
 else()
   message(STATUS "thmc: nvcc not found (or sanitizer build): CUDA device-code check skipped")
 endif()
+
+# Invalid compile-time configurations must fail to build with a readable message.
+foreach(case environment_without_bond integer_real)
+  add_executable(thmc_compile_fail_${case} EXCLUDE_FROM_ALL compile_fail/${case}.cpp)
+  target_link_libraries(thmc_compile_fail_${case} PRIVATE thmc::thmc)
+  add_test(NAME compile_fail_${case}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target thmc_compile_fail_${case})
+endforeach()
+set_tests_properties(compile_fail_environment_without_bond PROPERTIES
+  PASS_REGULAR_EXPRESSION "feature::environment_updates needs feature::bond")
+set_tests_properties(compile_fail_integer_real PROPERTIES
+  PASS_REGULAR_EXPRESSION "Real must be a floating-point type")
