@@ -2,7 +2,7 @@
 // in cache (1e3 contacts) and one streamed from memory (1e6 contacts).
 //
 // A contact update is what a host does per contact and step: gather the two spheres' kinematics,
-// call ContactModel::step, store the new state, and add forces and torques to both spheres.
+// call ContactModel::update (the in-place form of step), and add forces and torques to both spheres.
 // items_per_second is contacts per second; counters give bytes of state per contact.
 #include <thmc/bond/law.hpp>
 
@@ -81,12 +81,11 @@ void run(benchmark::State& bm, Real gap, Bonds bonds) {
     for (std::size_t c = 0; c < contacts; ++c) {
       const std::uint32_t i = s.i[c], j = s.j[c];
       const thmc::PairKinematics<Real> k{s.x[i], s.x[j], s.v[i], s.v[j], s.w[i], s.w[j], s.r[i], s.r[j]};
-      const auto out = Model::step(params, states[c], k, dt, step);
-      states[c] = out.state;
-      s.f[i] += out.forces.force_i;
-      s.f[j] -= out.forces.force_i;
-      s.t[i] += out.forces.torque_i;
-      s.t[j] += out.forces.torque_j;
+      const thmc::ContactForces<Real> out = Model::update(params, states[c], k, dt, step);
+      s.f[i] += out.force_i;
+      s.f[j] -= out.force_i;
+      s.t[i] += out.torque_i;
+      s.t[j] += out.torque_j;
     }
     ++step;
     benchmark::ClobberMemory();

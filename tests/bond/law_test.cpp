@@ -159,6 +159,29 @@ TEST(ContactLaw, StepIsPureAndDeterministic) {
   EXPECT_EQ(std::memcmp(&a.forces, &b.forces, sizeof a.forces), 0);
 }
 
+TEST(ContactLaw, InPlaceUpdateEqualsThePureStep) {
+  // Same motion through step() and update(): bit-identical states and forces at every step,
+  // through overlap, bond loading and breakage.
+  const auto p = defaults();
+  const double r = 1e-4, dt = 1e-8;
+  auto k = thmc_test::pair_at(r, 1.2 * r, 2.2 * r - 2e-7, V{0, 0.6, 0.8});
+  k.velocity_j = {0.5, 0.8, 1.5};
+  k.angular_velocity_i = {100, -50, 30};
+  Full::State pure = Full::create_bond(Full::State{}, thmc_test::test_bond(2e5, 1e-4, 0.05, 0.5, 9e-5));
+  Full::State in_place = pure;
+  bool broke = false;
+  for (int i = 0; i < 3000; ++i) {
+    k.position_j += k.velocity_j * dt;
+    const auto a = Full::step(p, pure, k, dt, i);
+    const auto f = Full::update(p, in_place, k, dt, i);
+    pure = a.state;
+    ASSERT_EQ(std::memcmp(&pure, &in_place, sizeof pure), 0) << "step " << i;
+    ASSERT_EQ(std::memcmp(&a.forces, &f, sizeof f), 0) << "step " << i;
+    broke = broke || !Full::bonded(pure);
+  }
+  EXPECT_TRUE(broke);
+}
+
 TEST(ContactLaw, SwappingTheSpheresMirrorsForcesAndTorques) {
   const auto p = defaults();
   const double ri = 1e-4, rj = 1.7e-4, dt = 1e-8;

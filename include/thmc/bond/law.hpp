@@ -129,9 +129,26 @@ struct ContactModel {
   /// force evaluation. step_index is recorded as the breakage step if the bond fails in this step.
   THMC_HD static StepResult step(const ContactParameters<Real>& params, const State& old,
                                  const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) noexcept {
-    StepResult r{};
-    State& s = r.state;
-    s = old;
+    StepResult r;
+    r.state = old;
+    r.forces = advance(params, old, kin, dt, step_index, r.state);
+    return r;
+  }
+
+  /// The same step with the state updated in place (what a host with a flat state array calls):
+  /// identical results to step(), without copying the unchanged parts of the state.
+  THMC_HD static ContactForces<Real> update(const ContactParameters<Real>& params, State& state,
+                                            const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) noexcept {
+    return advance(params, state, kin, dt, step_index, state);
+  }
+
+ private:
+  // The step itself. `s` starts as a copy of `old` or is `old` itself: every field of old is read
+  // before the same field of s is written.
+  THMC_HD static ContactForces<Real> advance(const ContactParameters<Real>& params, const State& old,
+                                             const PairKinematics<Real>& kin, Real dt, std::int64_t step_index,
+                                             State& s) noexcept {
+    ContactForces<Real> out;
     const ContactFrame<Real> f = contact_frame(kin);
     const Vec3<Real>& n = f.normal;
     const bool first = dot(old.normal, old.normal) == Real(0);
@@ -173,8 +190,8 @@ struct ContactModel {
     if constexpr (has_bond) {
       if (old.bond_status == BondStatus::intact) {
         const BondProperties<Real>& b = old.bond;
-        const Real shear_factor = Real(1) / (Real(2) * (Real(1) + params.bond_poisson_ratio));
-        const Real twist_factor = Real(1) / (Real(1) + params.bond_poisson_ratio);
+        const Real twist_factor = Real(1) / (Real(1) + params.bond_poisson_ratio);  // K_tb / K_rb
+        const Real shear_factor = Real(0.5) * twist_factor;                           // K_sb / K_nb
         s.bond_normal_force = old.bond_normal_force + b.normal_stiffness * f.approach_rate * dt;
         s.bond_shear_force = rotate_history(rot, old.bond_shear_force) -
                              f.tangential_velocity * (b.normal_stiffness * shear_factor * dt);
@@ -209,13 +226,15 @@ struct ContactModel {
     }
 
     // Totals (eqs. 1-4). Normal force on i is -F_n n; the moments act on i, their opposites on j.
-    r.forces.bond_force_i = bond_force;
-    r.forces.force_i = n * (-particle_normal) + s.particle_shear_force + bond_force;
-    const Vec3<Real> moment = torque_i;
-    r.forces.torque_i = cross(n, shear) * f.lever_i + moment;
-    r.forces.torque_j = cross(n, shear) * f.lever_j - moment;
-    return r;
+    out.bond_force_i = bond_force;
+    out.force_i = n * (-particle_normal) + s.particle_shear_force + bond_force;
+    const Vec3<Real> arm = cross(n, shear);
+    out.torque_i = arm * f.lever_i + torque_i;
+    out.torque_j = arm * f.lever_j - torque_i;
+    return out;
   }
+
+ public:
 
   /// Creates the bond of this contact (at hydrate formation): intact, zero bond forces.
   THMC_HD static State create_bond(const State& old, const BondProperties<Real>& properties,
