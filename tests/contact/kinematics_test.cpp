@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <random>
 
 namespace {
@@ -85,6 +86,31 @@ TEST(CarryTangential, SpinAboutTheNormalIsFollowed) {
   EXPECT_NEAR(h.x, std::cos(5.0), 1e-12);
   EXPECT_NEAR(h.y, std::sin(5.0), 1e-12);
   EXPECT_NEAR(thmc::norm(h), 1.0, 1e-13);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CarryTangential, NormalComponentStaysAtRoundingLevel) {
+  // A history vector carried through many random small tilts and spins keeps |v . n| at the
+  // rounding level of |v| (it does not accumulate), and its magnitude.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  V n{0, 0, 1}, h{2.0, -1.0, 0.0};
+  const double m0 = thmc::norm(h);
+  double worst = 0;
+  thmc::ContactFrame<double> f{};
+  for (int s = 0; s < 100000; ++s) {
+    V nn = n + V{g(rng), g(rng), g(rng)} * 1e-3;
+    f.normal = nn * (1 / thmc::norm(nn));
+    f.mean_spin = g(rng);
+    h = thmc::carry_tangential(h, n, f, 1e-3);
+    n = f.normal;
+    worst = std::max(worst, std::fabs(thmc::dot(h, n)) / m0);
+  }
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_NEAR(thmc::norm(h), m0, 1e-12 * m0);
 }
 
 }  // namespace

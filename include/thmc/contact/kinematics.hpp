@@ -92,13 +92,13 @@ THMC_HD inline HistoryRotation<Real> history_rotation(const Vec3<Real>& old_norm
 /// Applies the rotation to a history vector v tangential to the old normal a. The smallest
 /// rotation taking a onto b is R = I - (a + b)(a + b)^T / (1 + a.b) + 2 b a^T, which for v . a = 0
 /// is v - (b . v) / (1 + a.b) (a + b); the spin then adds (cos - 1) v + sin (b x v). Both stages add
-/// a small update to v, so rounding does not bias the magnitude step after step; the
-/// rounding-level normal component left over is removed.
+/// a small update to v, so rounding does not bias the magnitude step after step. No projection is
+/// needed: for v = v_t + e a the first stage leaves no component along b (b . (a + b) = 1 + a.b),
+/// so a rounding-level normal component never accumulates.
 template <class Real>
 THMC_HD inline Vec3<Real> rotate_history(const HistoryRotation<Real>& r, Vec3<Real> v) noexcept {
   v -= r.normal_sum * (dot(r.normal, v) * r.tilt_scale);
-  v += v * r.cos_minus_1 + cross(r.normal, v) * r.sin_spin;
-  return v - r.normal * dot(v, r.normal);
+  return v + v * r.cos_minus_1 + cross(r.normal, v) * r.sin_spin;
 }
 
 /// Carries one tangential history vector into the current frame (see HistoryRotation).
