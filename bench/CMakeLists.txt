@@ -1,11 +1,22 @@
 find_package(benchmark REQUIRED)
 
+# -march=native for the benchmarks only (off by default: figures are then for portable x86-64 code).
+option(THMC_BENCH_NATIVE "Build the benchmarks with -march=native" OFF)
+add_library(thmc_bench_options INTERFACE)
+target_link_libraries(thmc_bench_options INTERFACE thmc_project_options)
+if(THMC_BENCH_NATIVE)
+  target_compile_options(thmc_bench_options INTERFACE -march=native)
+endif()
+
 add_executable(thmc_contact_bench contact_bench.cpp)
-target_link_libraries(thmc_contact_bench PRIVATE thmc::thmc thmc_project_options benchmark::benchmark)
+target_link_libraries(thmc_contact_bench PRIVATE thmc::thmc thmc_bench_options benchmark::benchmark)
 
 add_executable(thmc_accuracy_cost accuracy_cost.cpp)
-target_link_libraries(thmc_accuracy_cost PRIVATE thmc::thmc thmc_project_options)
+target_link_libraries(thmc_accuracy_cost PRIVATE thmc::thmc thmc_bench_options)
 target_include_directories(thmc_accuracy_cost PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 add_executable(thmc_physics_bench physics_bench.cpp)
-target_link_libraries(thmc_physics_bench PRIVATE thmc::thmc thmc_project_options benchmark::benchmark)
+target_link_libraries(thmc_physics_bench PRIVATE thmc::thmc thmc_bench_options benchmark::benchmark)
+
+add_executable(thmc_instruction_count instruction_count.cpp)
+target_link_libraries(thmc_instruction_count PRIVATE thmc::thmc thmc_bench_options)

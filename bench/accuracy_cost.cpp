@@ -50,7 +50,7 @@ void print_header(const char* title, const char* reference) {
 }
 void add(const Row& r) {
   rows.push_back(r);
-  std::printf("%-34s %-14s %14.3e %10.2f %12.1f\n", r.method.c_str(), r.setting.c_str(), r.max_rel_error,
+  std::printf("%-34s %-14s %14.3e %10.3g %12.1f\n", r.method.c_str(), r.setting.c_str(), r.max_rel_error,
               r.mean_iterations, r.ns);
 }
 double rel(long double approx, long double ref) {
@@ -267,7 +267,7 @@ void integration_table() {
   const double mass = density * 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
   const double mu = mass / 2, omega = std::sqrt(kn / mu), period = 2 * 3.14159265358979323846 / omega;
   print_header("Time integration of a bonded pair (velocity Verlet), normal mode, 200 periods",
-               "analytic w = sqrt(K_nb / mu); error column = relative frequency error; iter = energy drift");
+               "analytic w = sqrt(K_nb / mu); error column = relative frequency error; iter = max relative energy deviation");
   const thmc::ContactParameters<double> params{};
   thmc::BondProperties<double> bond{kn, 1e-4, 1e12, 1e12, 9e-5};
   const double dt_crit = 2 / omega;
