@@ -143,6 +143,52 @@ TEST(BondPart, ShearFailureIsReportedOnTheCompressionSide) {
   EXPECT_EQ(i, static_cast<int>(std::ceil(rs / (ks * 1.0 * dt))));
 }
 
+TEST(Environment, RisingSalinityWeakensAndSoftensALoadedBondUntilItBreaks) {
+  // A bond formed at 278 K, 10 MPa, 0 wt%, held in tension at 60 % of its strength; salinity then
+  // rises (chemical injection) without rebuilding the contact. Stiffness follows E_b, resistances
+  // follow sigma A_b, and the bond fails at the first step after its strength drops below the load.
+  using Env = thmc::ContactModel<double, thmc::feature::all>;
+  const auto p = defaults();
+  const double r = 1e-4, dt = 1e-9;
+  const thmc::BondParameters<double> bp{};
+  const auto h0 = thmc::hydrate_properties(thmc::Environment<double>{278.0, 10e6, 0.0});
+  const auto props = thmc::bond_properties(r, r, 0.0, bp, h0);
+  Env::State s = Env::create_bond(Env::State{}, props, h0.youngs_modulus);
+  auto k = thmc_test::pair_at(r, r, 2 * r);
+  // Pull to 60 % of R_nt.
+  const double target = 0.6 * props.tensile_resistance;
+  k.velocity_j = {1e-2, 0, 0};
+  int i = 0;
+  while (-s.bond_normal_force < target) s = Env::step(p, s, k, dt, i++).state;
+  k.velocity_j = {};
+  const double load = -s.bond_normal_force;
+  ASSERT_TRUE(Env::bonded(s));
+  double broke_at = -1;
+  for (double w = 0.5; w <= 10.0; w += 0.5) {
+    const auto h = thmc::hydrate_properties(thmc::Environment<double>{278.0, 10e6, w});
+    const Env::State before = s;
+    s = Env::update_environment(s, h);
+    // Independent check of the update: stiffness scales with E_b, resistance = sigma_t pi R_b^2.
+    EXPECT_NEAR(s.bond.normal_stiffness / before.bond.normal_stiffness,
+                h.youngs_modulus / before.bond_youngs_modulus, 1e-14);
+    EXPECT_NEAR(s.bond.tensile_resistance, h.tensile_strength * kPi * props.bond_radius * props.bond_radius,
+                1e-12 * s.bond.tensile_resistance);
+    EXPECT_EQ(s.bond_normal_force, before.bond_normal_force);  // forces carry over
+    s = Env::step(p, s, k, dt, i++).state;
+    if (!Env::bonded(s)) {
+      broke_at = w;
+      EXPECT_LT(s.bond.tensile_resistance, load);
+      EXPECT_EQ(s.failure_side, thmc::FailureSide::tension);
+      break;
+    }
+    EXPECT_GT(s.bond.tensile_resistance, load);
+  }
+  // sigma_t(w) falls from 5.725 MPa (0 wt%) to 2.778 MPa (10 wt%), PHYSICS.md section 7: a load at
+  // 60 % of the 0 wt% strength (3.4 MPa equivalent) is exceeded between 6 and 10 wt%.
+  EXPECT_GT(broke_at, 6.0);
+  EXPECT_LT(broke_at, 10.0);
+}
+
 TEST(ContactLaw, StepIsPureAndDeterministic) {
   const auto p = defaults();
   const double r = 1e-4;
