@@ -16,6 +16,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "support/expect_invalid.hpp"
+
 namespace {
 
 using thmc::BondResistances;
@@ -498,16 +500,7 @@ TEST(BondEnvelope, LongDoubleInstantiation) {
 
 // ---- checked forms --------------------------------------------------------------------------------
 
-template <class F>
-void expect_invalid(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception for " << parameter;
-  } catch (const thmc::invalid_argument& e) {
-    EXPECT_EQ(e.parameter(), parameter);
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-  }
-}
+using thmc_test::expect_invalid;
 
 TEST(BondEnvelope, CheckedFormsRejectInvalidInputNamingTheParameter) {
   const double nan = std::numeric_limits<double>::quiet_NaN();

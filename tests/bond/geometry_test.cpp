@@ -9,6 +9,8 @@
 #include <limits>
 #include <string>
 
+#include "support/expect_invalid.hpp"
+
 namespace {
 
 using LD = long double;
@@ -320,16 +322,7 @@ TEST(BondCreation, ThresholdAtCriticalSlenderness) {
   EXPECT_EQ(thmc::hydrate_volume(r1, r2, -5e-6, 0.1), 0.0);
 }
 
-template <class F>
-void expect_invalid(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception for " << parameter;
-  } catch (const thmc::invalid_argument& e) {
-    EXPECT_EQ(e.parameter(), parameter);
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-  }
-}
+using thmc_test::expect_invalid;
 
 TEST(BondGeometry, InvalidInputsThrowNamingTheParameter) {
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "support/expect_invalid.hpp"
+
 // Counts heap allocations while enabled (the evaluation must not allocate). The replacement pair
 // is malloc/free on both sides; GCC cannot see that through the inlined standard allocator.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -243,17 +245,7 @@ TEST(Solver, BudgetExhaustionIsReportedHonestly) {
   }
 }
 
-template <class F>
-void expect_invalid(F&& f, const std::string& parameter, const std::string& also = "") {
-  try {
-    f();
-    ADD_FAILURE() << "no exception for " << parameter;
-  } catch (const thmc::invalid_argument& e) {
-    EXPECT_EQ(e.parameter(), parameter);
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(also), std::string::npos) << e.what();
-  }
-}
+using thmc_test::expect_invalid;
 
 TEST(Solver, TargetAboveTheMaximumThrowsNamingIt) {
   const int n = 400;

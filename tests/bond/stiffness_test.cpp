@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/quadrature.hpp"
+#include "support/expect_invalid.hpp"
 
 namespace {
 
@@ -384,16 +385,7 @@ TEST(BondStiffness, LongDoubleMatchesQuadratureToLongDoublePrecision) {
 
 // ---- validation -----------------------------------------------------------------------------------
 
-template <class F>
-void expect_invalid(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception for " << parameter;
-  } catch (const thmc::invalid_argument& e) {
-    EXPECT_EQ(e.parameter(), parameter);
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-  }
-}
+using thmc_test::expect_invalid;
 
 TEST(BondStiffness, InvalidInputsThrowNamingTheParameter) {
   const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();

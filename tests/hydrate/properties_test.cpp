@@ -9,6 +9,8 @@
 #include <string>
 #include <type_traits>
 
+#include "support/expect_invalid.hpp"
+
 namespace {
 
 using thmc::Environment;
@@ -18,16 +20,7 @@ using thmc::Normalisation;
 using thmc::TensileSolver;
 using thmc::Zone;
 
-template <class F>
-void expect_invalid(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one naming " << parameter;
-  } catch (const thmc::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-    EXPECT_EQ(e.parameter(), parameter);
-  }
-}
+using thmc_test::expect_invalid;
 
 constexpr double MPa = 1e6;
 

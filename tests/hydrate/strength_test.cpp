@@ -9,22 +9,15 @@
 #include <sstream>
 #include <string>
 
+#include "support/expect_invalid.hpp"
+
 namespace {
 
 using thmc::Normalisation;
 using thmc::TensileSolver;
 using thmc::Zone;
 
-template <class F>
-void expect_invalid(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one naming " << parameter;
-  } catch (const thmc::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-    EXPECT_EQ(e.parameter(), parameter);
-  }
-}
+using thmc_test::expect_invalid;
 
 constexpr double MPa = 1e6;
 

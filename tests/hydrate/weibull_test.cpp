@@ -9,21 +9,14 @@
 #include <string>
 #include <type_traits>
 
+#include "support/expect_invalid.hpp"
+
 namespace {
 
 using thmc::SizeEffect;
 using thmc::SizeEffectKind;
 
-template <class F>
-void expect_invalid(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one naming " << parameter;
-  } catch (const thmc::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-    EXPECT_EQ(e.parameter(), parameter);
-  }
-}
+using thmc_test::expect_invalid;
 
 constexpr double mm3 = 1e-9;  // m^3
 // Bond volumes of PHYSICS.md 3 (Monte Carlo, r1 = r2 = 1, R_b = 0.9) scaled to 0.1 mm spheres:
