@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "support/quadrature.hpp"
+#include "synthetic_packing.hpp"
 
 namespace {
 
@@ -228,20 +229,9 @@ void stiffness_table() {
 
 // ---------------------------------------------------------------------------------------------
 void radius_multiplier_table() {
-  // A synthetic packing: 20000 pairs of radii 0.08-0.12 mm, gaps spread over the creation threshold.
-  std::vector<thmc::ParticlePair<double>> pairs;
-  std::uint64_t seed = 99;
-  auto uniform = [&seed]() {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(seed >> 11) * 0x1.0p-53;
-  };
-  double solid = 0;
-  for (int i = 0; i < 20000; ++i) {
-    const double r1 = 1e-4 * (0.8 + 0.4 * uniform()), r2 = 1e-4 * (0.8 + 0.4 * uniform());
-    pairs.push_back({r1, r2, 1e-5 * (uniform() - 0.3)});
-    solid += 4.0 / 3.0 * 3.14159265358979 * r1 * r1 * r1 / 3;  // about 6 contacts per sphere -> 1/3 per pair end
-  }
-  const double void_volume = solid;  // e = 1
+  const thmc_bench::SyntheticPacking packing = thmc_bench::synthetic_packing(20000, 99);
+  const auto& pairs = packing.pairs;
+  const double void_volume = packing.void_volume;
   const double target = 0.5 * thmc::unchecked::hydrate_saturation(pairs.begin(), pairs.end(), void_volume, 1.0, 0.05).saturation;
   print_header("Radius multiplier lambda from S_MH (eq. 14), 20000 pairs, target S_MH = S_MH(1)/2",
                "the solver's own re-evaluation of S_MH at the returned lambda; error = |S - target| / target");

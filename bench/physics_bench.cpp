@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "synthetic_packing.hpp"
+
 #include <cstdint>
 #include <vector>
 
@@ -68,18 +70,9 @@ BENCHMARK(BM_BondStiffness)->Arg(100)->Arg(150)->Arg(500)->ArgName("ratio_percen
 
 void BM_RadiusMultiplierSolve(benchmark::State& bm) {
   const auto n = static_cast<std::size_t>(bm.range(0));
-  std::vector<thmc::ParticlePair<double>> pairs;
-  std::uint64_t seed = 7;
-  auto uniform = [&seed]() {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(seed >> 11) * 0x1.0p-53;
-  };
-  double solid = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r1 = 1e-4 * (0.8 + 0.4 * uniform()), r2 = 1e-4 * (0.8 + 0.4 * uniform());
-    pairs.push_back({r1, r2, 1e-5 * (uniform() - 0.3)});
-    solid += 4.0 / 3.0 * 3.14159265358979 * r1 * r1 * r1 / 3;
-  }
+  const thmc_bench::SyntheticPacking packing = thmc_bench::synthetic_packing(n, 7);
+  const auto& pairs = packing.pairs;
+  const double solid = packing.void_volume;
   const double target = 0.5 * thmc::unchecked::hydrate_saturation(pairs.begin(), pairs.end(), solid, 1.0, 0.05).saturation;
   int passes = 0;
   for (auto _ : bm) {
