@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # independent linear algebra for reference checks
 include(GoogleTest)
 
 # One executable per test source: tests/<group>/<name>_test.cpp -> thmc_<group>_<name>_test.
@@ -9,7 +10,7 @@ foreach(source IN LISTS THMC_TEST_SOURCES)
   string(REGEX REPLACE "\\.cpp$" "" name ${rel})
   string(REPLACE "/" "_" name "thmc_${name}")
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE thmc::thmc thmc_project_options GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE thmc::thmc thmc_project_options GTest::gtest_main Eigen3::Eigen)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()
