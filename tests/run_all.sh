@@ -12,6 +12,13 @@ cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON
 cmake --build build/release -j"$jobs"
 ctest --test-dir build/release --output-on-failure -j"$jobs"
 
+if [ -f examples/lammps/CMakeLists.txt ]; then
+  echo "== LAMMPS adapter (Release)"
+  cmake -S examples/lammps -B build/lammps -DCMAKE_BUILD_TYPE=Release
+  cmake --build build/lammps -j"$jobs"
+  ctest --test-dir build/lammps --output-on-failure
+fi
+
 echo "== C++: Debug, AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DTHMC_SANITIZE=ON -DTHMC_WERROR=ON \
       -DTHMC_BUILD_BENCHMARKS=OFF -DTHMC_BUILD_EXAMPLES=OFF

@@ -38,7 +38,7 @@ THMC_HD inline ContactFrame<Real> contact_frame(const PairKinematics<Real>& k) n
   f.distance = norm(d);
   THMC_ASSERT(f.distance > Real(0));
   f.normal = d * (Real(1) / f.distance);
-  f.gap = f.distance - k.radius_i - k.radius_j;
+  f.gap = f.distance - (k.radius_i + k.radius_j);  // symmetric in i <-> j, bit for bit
   f.lever_i = k.radius_i + f.gap / 2;
   f.lever_j = k.radius_j + f.gap / 2;
   const Vec3<Real>& n = f.normal;

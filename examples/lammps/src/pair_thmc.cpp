@@ -1,0 +1,629 @@
+// pair_style thmc: see pair_thmc.h.
+#include "pair_thmc.h"
+
+#include <cmath>
+#include <cstring>
+#include <exception>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history_thmc.h"
+#include "force.h"
+#include "input.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+#include "variable.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+thmc::Vec3<double> vec(const double *a) { return {a[0], a[1], a[2]}; }
+
+// Parameter names accepted by pair_coeff, in restart-file order.
+const char *const coeff_names[] = {"youngs_modulus",      "stiffness_ratio",      "rolling_coefficient",
+                                   "crushing_coefficient", "friction",             "bond_poisson_ratio",
+                                   "radius_multiplier",   "critical_slenderness", "slenderness_floor"};
+constexpr int coeff_count = 9;
+
+double *coeff_field(PairThmc::TypePair &c, int k) {
+  switch (k) {
+    case 0: return &c.contact.particle.youngs_modulus;
+    case 1: return &c.contact.particle.stiffness_ratio;
+    case 2: return &c.contact.particle.rolling_coefficient;
+    case 3: return &c.contact.particle.crushing_coefficient;
+    case 4: return &c.contact.particle.friction;
+    case 5: return &c.contact.bond_poisson_ratio;
+    case 6: return &c.bond.radius_multiplier;
+    case 7: return &c.bond.critical_slenderness;
+    default: return &c.bond.slenderness_floor;
+  }
+}
+
+Fix *fix_neigh_history_thmc_creator(LAMMPS *lmp, int narg, char **arg) {
+  return new FixNeighHistoryThmc(lmp, narg, arg);
+}
+
+const char *const custom_names[3] = {"thmc_temperature", "thmc_pore_pressure", "thmc_salinity"};
+
+}  // namespace
+
+PairThmc::PairThmc(LAMMPS *lmp) : Pair(lmp) {
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+  beyond_contact = 1;               // bonds act across gaps: keep history of every listed pair
+  nondefault_history_transfer = 1;  // the state of (j, i) is not the negated state of (i, j)
+  restartinfo = 1;
+  single_extra = single_count;
+  svector = new double[single_count];
+  comm_forward = 3;  // per-atom T, P, w to ghosts before bonds form or follow the environment
+  nextra = extra_count;
+  pvector = new double[extra_count];
+  for (int k = 0; k < extra_count; ++k) pvector[k] = 0.0;
+  (*modify->fix_map)["NEIGH_HISTORY/THMC"] = &fix_neigh_history_thmc_creator;
+  // Placeholder replaced by fix neigh/history in init_style, so the fix keeps its place in the list.
+  fix_dummy = static_cast<FixDummy *>(modify->add_fix("NEIGH_HISTORY_THMC_DUMMY" + std::to_string(instance_me) +
+                                                      " all DUMMY"));
+}
+
+PairThmc::~PairThmc() {
+  if (copymode) return;
+  delete[] svector;
+  delete[] pvector;
+  if (!fix_history)
+    modify->delete_fix("NEIGH_HISTORY_THMC_DUMMY" + std::to_string(instance_me));
+  else
+    modify->delete_fix("NEIGH_HISTORY_THMC" + std::to_string(instance_me));
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairThmc::allocate() {
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  coeff_stride = n + 1;
+  coeffs.assign(static_cast<size_t>((n + 1) * (n + 1)), TypePair{});
+  maxrad.assign(static_cast<size_t>(n + 1), 0.0);
+}
+
+// ---- the state seen from the other sphere --------------------------------------------------------
+
+PairThmc::State PairThmc::swapped(const State &s) {
+  // i <-> j: the normal and every vector acting on i flip (the force and moments on j are their
+  // opposites); the normal bond force and the twisting moments (about the flipped normal, with a
+  // flipped relative spin) keep their values, and so does everything scalar about the bond.
+  State t = s;
+  t.normal = -s.normal;
+  t.particle_shear_force = -s.particle_shear_force;
+  t.particle_rolling_moment = -s.particle_rolling_moment;
+  t.bond_shear_force = -s.bond_shear_force;
+  t.bond_rolling_moment = -s.bond_rolling_moment;
+  return t;
+}
+
+void PairThmc::transfer_history(double *source, double *target) {
+  State s;
+  std::memcpy(&s, source, sizeof(State));
+  const State t = swapped(s);
+  std::memcpy(target, &t, sizeof(State));
+}
+
+// ---- force computation ---------------------------------------------------------------------------
+
+void PairThmc::compute(int eflag, int vflag) {
+  ev_init(eflag, vflag);
+  // The setup evaluation at the start of a run is not a time step: forces from the stored state
+  // (dt = 0), nothing committed, so split runs and restarts continue like one run.
+  const bool commit = update->setupflag == 0;
+  const double step_dt = commit ? dt : 0.0;
+  const std::int64_t step = static_cast<std::int64_t>(update->ntimestep);
+
+  if (commit) fix_history->changed();
+  if (formation_groupbit) form_bonds();
+  if (commit && update_every > 0 && update->ntimestep % update_every == 0) update_bonds();
+
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double skin = neighbor->skin;
+
+  const int inum = list->inum;
+  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstvalue = fix_history->firstvalue;
+
+  double extra[extra_count] = {};
+  double broken_now[8] = {};
+  const State none{};
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double radi = radius[i];
+    int *touch = firsttouch[i];
+    double *values = firstvalue[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *slot = &values[state_doubles * jj];
+      State old;
+      std::memcpy(&old, slot, sizeof(State));
+
+      // Same expression as thmc::contact_frame, so "touching" agrees with the library to the bit.
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - radi - radius[j];
+      const bool touching = gap < 0.0;
+      if (!touching && old.bond_status == thmc::BondStatus::none) {
+        // No force, and nothing to remember (the library resets the particle history too).
+        if (commit) {
+          touch[jj] = 0;
+          std::memcpy(slot, &none, sizeof(State));
+        }
+        continue;
+      }
+      if (old.bond_status == thmc::BondStatus::intact && gap > skin)
+        error->one(FLERR, fmt::format("pair thmc: the gap {} of an intact bond (atoms {} {}) exceeds the neighbor "
+                                      "skin {}; its state would be lost at the next reneighboring. Increase the "
+                                      "skin (neighbor command)",
+                                      gap, atom->tag[i], atom->tag[j], skin));
+
+      const thmc::PairKinematics<double> kin{vec(x[i]),     vec(x[j]),     vec(v[i]), vec(v[j]),
+                                             vec(omega[i]), vec(omega[j]), radi,      radius[j]};
+      const Model::StepResult r = Model::step(pair_coeffs(itype, type[j]).contact, old, kin, step_dt, step);
+
+      if (commit) {
+        std::memcpy(slot, &r.state, sizeof(State));
+        touch[jj] = 1;
+        if (old.bond_status == thmc::BondStatus::intact && r.state.bond_status == thmc::BondStatus::broken)
+          broken_now[(r.state.failure_side == thmc::FailureSide::compression ? 4 : 0) +
+                     static_cast<int>(r.state.failure_term)] += 1.0;
+      }
+
+      const thmc::Vec3<double> &F = r.forces.force_i;
+      f[i][0] += F.x; f[i][1] += F.y; f[i][2] += F.z;
+      f[j][0] -= F.x; f[j][1] -= F.y; f[j][2] -= F.z;
+      torque[i][0] += r.forces.torque_i.x; torque[i][1] += r.forces.torque_i.y; torque[i][2] += r.forces.torque_i.z;
+      torque[j][0] += r.forces.torque_j.x; torque[j][1] += r.forces.torque_j.y; torque[j][2] += r.forces.torque_j.z;
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, F.x, F.y, F.z, -dx, -dy, -dz);
+
+      // Outputs: counts and the bond / grain split of the contact virial (eq. 25).
+      const bool bonded = Model::bonded(r.state);
+      extra[intact_bonds] += bonded ? 1.0 : 0.0;
+      extra[particle_contacts] += touching ? 1.0 : 0.0;
+      extra[total_coordination] += (touching || bonded) ? 1.0 : 0.0;
+      const thmc::Vec3<double> &B = r.forces.bond_force_i;
+      const thmc::Vec3<double> G = F - B;
+      const double del[3] = {-dx, -dy, -dz};
+      const double bv[6] = {del[0] * B.x, del[1] * B.y, del[2] * B.z, del[0] * B.y, del[0] * B.z, del[1] * B.z};
+      const double gv[6] = {del[0] * G.x, del[1] * G.y, del[2] * G.z, del[0] * G.y, del[0] * G.z, del[1] * G.z};
+      for (int k = 0; k < 6; ++k) {
+        extra[bond_virial + k] += bv[k];
+        extra[grain_virial + k] += gv[k];
+      }
+    }
+  }
+
+  for (int k = 0; k < 8; ++k) delta_broken[k] += broken_now[k];
+  if (neighbor->ago == 0) fold_counters();  // reneighboring steps are collective: keep the base current
+
+  const double natoms = atom->natoms > 0 ? static_cast<double>(atom->natoms) : 1.0;
+  extra[bonded_coordination] = 2.0 * extra[intact_bonds] / natoms;
+  extra[total_coordination] = 2.0 * extra[total_coordination] / natoms;
+  const double base_share = comm->me == 0 ? 1.0 : 0.0;
+  extra[broken_bonds] = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    extra[broken_by_mode + k] = base_share * base_broken[k] + delta_broken[k];
+    extra[broken_bonds] += extra[broken_by_mode + k];
+  }
+  for (int k = 0; k < extra_count; ++k) pvector[k] = extra[k];
+}
+
+void PairThmc::fold_counters() {
+  double sum[8];
+  MPI_Allreduce(delta_broken, sum, 8, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 8; ++k) {
+    base_broken[k] += sum[k];
+    delta_broken[k] = 0.0;
+  }
+}
+
+// ---- environment and bonds -----------------------------------------------------------------------
+
+thmc::Environment<double> PairThmc::global_environment() {
+  double value[3];
+  for (int k = 0; k < 3; ++k) {
+    const std::string &s = environment_text[k];
+    if (s.compare(0, 2, "v_") == 0) {
+      const int ivar = input->variable->find(s.c_str() + 2);
+      if (ivar < 0) error->all(FLERR, "pair thmc: environment variable " + s.substr(2) + " does not exist");
+      if (!input->variable->equalstyle(ivar))
+        error->all(FLERR, "pair thmc: environment variable " + s.substr(2) + " is not equal-style");
+      value[k] = input->variable->compute_equal(ivar);
+    } else {
+      value[k] = utils::numeric(FLERR, s.c_str(), false, lmp);
+    }
+  }
+  return {value[0], value[1], value[2]};
+}
+
+thmc::Environment<double> PairThmc::pair_environment(int i, int j, const thmc::Environment<double> &global) {
+  if (!environment_per_atom) return global;
+  double value[3];
+  for (int k = 0; k < 3; ++k) {
+    const double *d = atom->dvector[custom_index[k]];
+    value[k] = 0.5 * (d[i] + d[j]);  // the bond sits between the two grains
+  }
+  return {value[0], value[1], value[2]};
+}
+
+thmc::HydrateProperties<double> PairThmc::hydrate(const thmc::Environment<double> &env) {
+  try {
+    return thmc::hydrate_properties(env);
+  } catch (const std::exception &e) {
+    error->one(FLERR, std::string("pair thmc: ") + e.what());
+  }
+  return {};
+}
+
+void PairThmc::form_bonds() {
+  const int groupbit = formation_groupbit;
+  formation_groupbit = 0;
+  fix_history->changed();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *type = atom->type, *mask = atom->mask;
+  if (environment_per_atom) comm->forward_comm_pair(this);
+  const thmc::Environment<double> global = global_environment();
+  const thmc::HydrateProperties<double> global_hydrate = environment_per_atom ? thmc::HydrateProperties<double>{}
+                                                                               : hydrate(global);
+  double formed = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit)) continue;
+      double *slot = &fix_history->firstvalue[i][state_doubles * jj];
+      State s;
+      std::memcpy(&s, slot, sizeof(State));
+      if (s.bond_status != thmc::BondStatus::none) continue;  // intact stays, broken does not re-form
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - radius[i] - radius[j];
+      const TypePair &c = pair_coeffs(type[i], type[j]);
+      try {
+        if (!thmc::forms_bond(radius[i], radius[j], gap, c.bond.radius_multiplier, c.bond.critical_slenderness))
+          continue;
+        const thmc::HydrateProperties<double> h =
+            environment_per_atom ? hydrate(pair_environment(i, j, global)) : global_hydrate;
+        s = Model::create_bond(s, thmc::bond_properties(radius[i], radius[j], gap, c.bond, h), h.youngs_modulus);
+      } catch (const std::exception &e) {
+        error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
+      }
+      std::memcpy(slot, &s, sizeof(State));
+      fix_history->firstflag[i][jj] = 1;
+      formed += 1.0;
+    }
+  }
+  double total = 0.0;
+  MPI_Allreduce(&formed, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, fmt::format("pair thmc: {} bonds formed at step {}\n", static_cast<long long>(total),
+                                    update->ntimestep));
+}
+
+void PairThmc::update_bonds() {
+  if (environment_per_atom) comm->forward_comm_pair(this);
+  const thmc::Environment<double> global = global_environment();
+  const thmc::HydrateProperties<double> global_hydrate = environment_per_atom ? thmc::HydrateProperties<double>{}
+                                                                               : hydrate(global);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      double *slot = &fix_history->firstvalue[i][state_doubles * jj];
+      State s;
+      std::memcpy(&s, slot, sizeof(State));
+      if (s.bond_status != thmc::BondStatus::intact) continue;
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      s = Model::update_environment(s, environment_per_atom ? hydrate(pair_environment(i, j, global))
+                                                            : global_hydrate);
+      std::memcpy(slot, &s, sizeof(State));
+    }
+  }
+}
+
+// Ghost copies of the per-atom environment are refreshed before they are used, so that a bond
+// across a rank boundary sees the values of this step, as it would on one rank.
+int PairThmc::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/) {
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; ++k) buf[m++] = atom->dvector[custom_index[k]][list[i]];
+  return m;
+}
+
+void PairThmc::unpack_forward_comm(int n, int first, double *buf) {
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < 3; ++k) atom->dvector[custom_index[k]][i] = buf[m++];
+}
+
+void PairThmc::request_formation(int groupbit) { formation_groupbit |= groupbit; }
+
+// ---- settings and coefficients -------------------------------------------------------------------
+
+void PairThmc::settings(int narg, char **arg) {
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "environment") == 0) {
+      if (iarg + 4 > narg) error->all(FLERR, "pair_style thmc: environment needs T (K) P (Pa) w (wt% NaCl)");
+      environment_per_atom = false;
+      for (int k = 0; k < 3; ++k) {
+        environment_text[k] = arg[iarg + 1 + k];
+        if (environment_text[k].compare(0, 2, "v_") != 0)
+          utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);  // a number: checked now
+      }
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "environment/atom") == 0) {
+      environment_per_atom = true;
+      iarg += 1;
+    } else if (strcmp(arg[iarg], "update") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "pair_style thmc: update needs N (steps, 0 = never)");
+      update_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (update_every < 0) error->all(FLERR, "pair_style thmc: update N must be >= 0");
+      iarg += 2;
+    } else {
+      error->all(FLERR, std::string("pair_style thmc: unknown keyword ") + arg[iarg]);
+    }
+  }
+}
+
+void PairThmc::coeff(int narg, char **arg) {
+  if (narg < 2 || narg % 2 != 0)
+    error->all(FLERR, "pair_coeff thmc: I J followed by keyword value pairs");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  TypePair c{};  // library defaults (paper Table 3)
+  for (int iarg = 2; iarg < narg; iarg += 2) {
+    int k = 0;
+    while (k < coeff_count && strcmp(arg[iarg], coeff_names[k]) != 0) ++k;
+    if (k == coeff_count) error->all(FLERR, std::string("pair_coeff thmc: unknown parameter ") + arg[iarg]);
+    *coeff_field(c, k) = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  }
+  try {
+    thmc::validate(c.contact);
+    thmc::validate(c.bond);
+  } catch (const std::exception &e) {
+    error->all(FLERR, std::string("pair_coeff thmc: ") + e.what());
+  }
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      pair_coeffs(i, j) = c;
+      pair_coeffs(j, i) = c;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "pair_coeff thmc: no type pair selected");
+}
+
+void PairThmc::init_style() {
+  if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "pair thmc requires atom attributes radius, omega, torque (atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "pair thmc requires ghost atoms store velocity (comm_modify vel yes)");
+  if (!force->newton_pair)
+    error->all(FLERR, "pair thmc requires newton pair on: each contact is then computed once, on one rank, "
+                      "so no bond has two copies of its state");
+  if (environment_per_atom)
+    for (int k = 0; k < 3; ++k) {
+      int flag = 0, cols = 0;
+      custom_index[k] = atom->find_custom(custom_names[k], flag, cols);
+      if (custom_index[k] < 0 || flag != 1 || cols != 0)
+        error->all(FLERR, fmt::format("pair thmc environment/atom needs the per-atom double d_{} "
+                                      "(fix property/atom d_{} ghost yes)",
+                                      custom_names[k], custom_names[k]));
+    }
+  else
+    global_environment();  // checks numbers and variables now
+
+  const int irequest = neighbor->request(this, instance_me);
+  neighbor->requests[irequest]->size = 1;
+  neighbor->requests[irequest]->history = 1;
+  dt = update->dt;
+
+  if (fix_history == nullptr) {
+    const std::string cmd =
+        fmt::format("NEIGH_HISTORY_THMC{} all NEIGH_HISTORY/THMC {}", instance_me, static_cast<int>(state_doubles));
+    fix_history = static_cast<FixNeighHistoryThmc *>(
+        modify->replace_fix("NEIGH_HISTORY_THMC_DUMMY" + std::to_string(instance_me), cmd, 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+  const int ifix = modify->find_fix("NEIGH_HISTORY_THMC" + std::to_string(instance_me));
+  if (ifix < 0) error->all(FLERR, "pair thmc: its fix neigh/history is missing");
+  fix_history = dynamic_cast<FixNeighHistoryThmc *>(modify->fix[ifix]);
+  if (fix_history == nullptr) error->all(FLERR, "pair thmc: its history fix has the wrong style");
+
+  // Largest radius per type (for the cutoff).
+  std::vector<double> onerad(maxrad.size(), 0.0);
+  for (int i = 0; i < atom->nlocal; i++) onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(onerad.data() + 1, maxrad.data() + 1, atom->ntypes, MPI_DOUBLE, MPI_MAX, world);
+
+  fold_counters();
+}
+
+double PairThmc::init_one(int i, int j) {
+  if (setflag[i][j] == 0) error->all(FLERR, fmt::format("pair thmc: no pair_coeff for types {} {}", i, j));
+  pair_coeffs(j, i) = pair_coeffs(i, j);
+  // Contact reach plus twice the largest gap at which a bond can form (g <= m_cri w_MH), so that
+  // compute pair/local sees bonded pairs across their gaps.
+  const thmc::BondParameters<double> &b = pair_coeffs(i, j).bond;
+  const double bond_gap = b.critical_slenderness * 2.0 * b.radius_multiplier * MIN(maxrad[i], maxrad[j]);
+  return maxrad[i] + maxrad[j] + 2.0 * bond_gap;
+}
+
+// Reach of a pair of radii (neighbor style multi): contact plus twice the largest bond gap.
+double PairThmc::radii2cut(double r1, double r2) {
+  double width_factor = 0.0;  // largest 2 lambda m_cri over the type pairs: bond gap <= factor min(r1, r2)
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (allocated && setflag[i][j])
+        width_factor = MAX(width_factor,
+                           2.0 * pair_coeffs(i, j).bond.radius_multiplier * pair_coeffs(i, j).bond.critical_slenderness);
+  return r1 + r2 + 2.0 * width_factor * MIN(r1, r2);
+}
+double PairThmc::atom2cut(int i) { return radii2cut(atom->radius[i], atom->radius[i]); }
+
+void PairThmc::reset_dt() { dt = update->dt; }
+
+double PairThmc::memory_usage() { return 0.0; }
+
+// ---- restart: settings, coefficients and the broken-bond counters ---------------------------------
+// (every bond's State travels with fix neigh/history's per-atom restart data)
+
+void PairThmc::write_restart_settings(FILE *fp) {
+  const int per_atom = environment_per_atom ? 1 : 0;
+  fwrite(&per_atom, sizeof(int), 1, fp);
+  for (const std::string &s : environment_text) {
+    const int n = static_cast<int>(s.size());
+    fwrite(&n, sizeof(int), 1, fp);
+    fwrite(s.data(), 1, static_cast<size_t>(n), fp);
+  }
+  fwrite(&update_every, sizeof(int), 1, fp);
+  fwrite(base_broken, sizeof(double), 8, fp);
+}
+
+void PairThmc::read_restart_settings(FILE *fp) {
+  int per_atom = 0;
+  int length[3] = {};
+  char text[3][256] = {};
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &per_atom, sizeof(int), 1, fp, nullptr, error);
+    for (int k = 0; k < 3; ++k) {
+      utils::sfread(FLERR, &length[k], sizeof(int), 1, fp, nullptr, error);
+      if (length[k] < 0 || length[k] > 255) error->one(FLERR, "pair thmc: corrupt restart file");
+      utils::sfread(FLERR, text[k], 1, static_cast<size_t>(length[k]), fp, nullptr, error);
+    }
+    utils::sfread(FLERR, &update_every, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, base_broken, sizeof(double), 8, fp, nullptr, error);
+  }
+  MPI_Bcast(&per_atom, 1, MPI_INT, 0, world);
+  MPI_Bcast(length, 3, MPI_INT, 0, world);
+  MPI_Bcast(&text[0][0], 3 * 256, MPI_CHAR, 0, world);
+  MPI_Bcast(&update_every, 1, MPI_INT, 0, world);
+  MPI_Bcast(base_broken, 8, MPI_DOUBLE, 0, world);
+  environment_per_atom = per_atom != 0;
+  for (int k = 0; k < 3; ++k) environment_text[k].assign(text[k], static_cast<size_t>(length[k]));
+  for (double &d : delta_broken) d = 0.0;
+}
+
+void PairThmc::write_restart(FILE *fp) {
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j])
+        for (int k = 0; k < coeff_count; ++k) fwrite(coeff_field(pair_coeffs(i, j), k), sizeof(double), 1, fp);
+    }
+}
+
+void PairThmc::read_restart(FILE *fp) {
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        double value[coeff_count];
+        if (me == 0) utils::sfread(FLERR, value, sizeof(double), coeff_count, fp, nullptr, error);
+        MPI_Bcast(value, coeff_count, MPI_DOUBLE, 0, world);
+        for (int k = 0; k < coeff_count; ++k) {
+          *coeff_field(pair_coeffs(i, j), k) = value[k];
+          *coeff_field(pair_coeffs(j, i), k) = value[k];
+        }
+      }
+    }
+}
+
+// ---- per-contact output (compute pair/local): pure, reads the stored state ------------------------
+
+int PairThmc::find_history(int i, int j, State &state) {
+  state = State{};
+  const int nlocal = atom->nlocal;
+  if (i < nlocal) {
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++)
+      if ((jlist[jj] & NEIGHMASK) == j) {
+        std::memcpy(&state, &fix_history->firstvalue[i][state_doubles * jj], sizeof(State));
+        return 1;
+      }
+  }
+  if (j < nlocal) {
+    const int *ilist = list->firstneigh[j];
+    for (int jj = 0; jj < list->numneigh[j]; jj++)
+      if ((ilist[jj] & NEIGHMASK) == i) {
+        State s;
+        std::memcpy(&s, &fix_history->firstvalue[j][state_doubles * jj], sizeof(State));
+        state = swapped(s);
+        return 1;
+      }
+  }
+  return 0;
+}
+
+double PairThmc::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
+                        double /*factor_lj*/, double &fforce) {
+  State s;
+  find_history(i, j, s);
+  const double r = std::sqrt(rsq);
+  const double gap = r - atom->radius[i] - atom->radius[j];
+  const bool broken = s.bond_status == thmc::BondStatus::broken;
+  const bool intact = s.bond_status == thmc::BondStatus::intact;
+  const double shear2 = thmc::dot(s.bond_shear_force, s.bond_shear_force);
+  const double rolling2 = thmc::dot(s.bond_rolling_moment, s.bond_rolling_moment);
+  const double twisting2 = s.bond_twisting_moment * s.bond_twisting_moment;
+  svector[0] = static_cast<double>(s.bond_status);  // 0 none, 1 intact, 2 broken
+  svector[1] = broken ? static_cast<double>(s.failure_side) : -1.0;  // 0 tension, 1 compression
+  svector[2] = broken ? static_cast<double>(s.failure_term) : -1.0;  // 0 normal, 1 shear, 2 rolling, 3 twisting
+  svector[3] = broken ? static_cast<double>(s.breakage_step) : -1.0;
+  svector[4] = intact ? s.bond_normal_force : 0.0;
+  svector[5] = std::sqrt(shear2);
+  svector[6] = std::sqrt(rolling2);
+  svector[7] = std::fabs(s.bond_twisting_moment);
+  svector[8] = intact ? thmc::unchecked::envelope_check_squared(
+                            s.bond_normal_force, shear2, rolling2, twisting2,
+                            thmc::BondResistances<double>{s.bond.tensile_resistance, s.bond.compressive_resistance,
+                                                          s.bond.bond_radius})
+                            .utilisation
+                      : 0.0;
+  // Particle normal force from the current overlap (Table 2), plus the bond's.
+  const thmc::ParticleStiffness<double> k =
+      thmc::particle_stiffness(pair_coeffs(itype, jtype).contact.particle, atom->radius[i], atom->radius[j]);
+  const double particle_normal = gap < 0.0 ? k.normal * (-gap) : 0.0;
+  svector[9] = particle_normal;
+  fforce = (particle_normal + svector[4]) / r;
+  return 0.0;
+}

@@ -1,0 +1,31 @@
+// The same styles as a LAMMPS plugin (LAMMPS built with the PLUGIN package): `plugin load thmc.so`.
+#include "fix_thmc_form.h"
+#include "lammpsplugin.h"
+#include "pair_thmc.h"
+#include "version.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+Pair *pair_thmc_creator(LAMMPS *lmp) { return new PairThmc(lmp); }
+Fix *fix_thmc_form_creator(LAMMPS *lmp, int narg, char **arg) { return new FixThmcForm(lmp, narg, arg); }
+}  // namespace
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
+  auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.style = "pair";
+  plugin.name = "thmc";
+  plugin.info = "thmc bonded contact law for methane-hydrate-bearing sediments";
+  plugin.author = "thmc";
+  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&pair_thmc_creator);
+  plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "thmc/form";
+  plugin.info = "forms thmc hydrate bonds once";
+  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&fix_thmc_form_creator);
+  (*register_plugin)(&plugin, lmp);
+}

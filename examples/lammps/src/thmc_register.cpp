@@ -1,0 +1,20 @@
+// thmc_register: inserts the creators of thmc's styles into the instance's style maps.
+#include "thmc_lammps.h"
+
+#include "fix_thmc_form.h"
+#include "force.h"
+#include "lammps.h"
+#include "modify.h"
+#include "pair_thmc.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+Pair *pair_thmc_creator(LAMMPS *lmp) { return new PairThmc(lmp); }
+Fix *fix_thmc_form_creator(LAMMPS *lmp, int narg, char **arg) { return new FixThmcForm(lmp, narg, arg); }
+}  // namespace
+
+void thmc_register(LAMMPS *lmp) {
+  (*lmp->force->pair_map)["thmc"] = &pair_thmc_creator;
+  (*lmp->modify->fix_map)["thmc/form"] = &fix_thmc_form_creator;
+}

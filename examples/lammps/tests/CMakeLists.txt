@@ -1,0 +1,90 @@
+# Tests of the LAMMPS adapter (ctest). The decks are in ../inputs; each run writes its table under
+# the build tree; compare_tables checks them.
+find_package(GTest REQUIRED)
+
+# 1. A bonded pair under prescribed motion: LAMMPS forces and torques = the library's, to 1e-12.
+add_executable(thmc_lammps_bonded_pair_test bonded_pair_test.cpp)
+target_link_libraries(thmc_lammps_bonded_pair_test PRIVATE thmc_lammps_styles GTest::gtest)
+target_compile_options(thmc_lammps_bonded_pair_test PRIVATE ${_thmc_lammps_warnings})
+add_test(NAME thmc_lammps_bonded_pair COMMAND thmc_lammps_bonded_pair_test)
+set_tests_properties(thmc_lammps_bonded_pair PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+add_executable(thmc_lammps_compare_tables compare_tables.cpp)
+target_compile_options(thmc_lammps_compare_tables PRIVATE ${_thmc_lammps_warnings})
+target_compile_features(thmc_lammps_compare_tables PRIVATE cxx_std_17)
+
+set(_deck ${CMAKE_CURRENT_SOURCE_DIR}/../inputs/in.cemented_sample.lmp)
+set(_runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
+file(MAKE_DIRECTORY ${_runs})
+set(_steps 3000)
+set(_split 1500)
+# Columns that are counts (intact, broken, broken by mode, contacts, coordination): equal, not close.
+set(_counts 2,3,4,5,6,7,8,9,10,11,12,13,14)
+# Open MPI as root and with more ranks than cores (harmless for other MPIs).
+set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+if(THMC_SANITIZE)
+  list(APPEND _mpi_env ASAN_OPTIONS=detect_leaks=0)  # Open MPI's own allocations at exit
+endif()
+
+# run_sample(NAME NP [VAR VALUE ...]): the sample deck on NP ranks, output runs/NAME.txt.
+function(run_sample name np)
+  set(args -in ${_deck} -log ${_runs}/${name}.log -screen none -var steps ${_steps} -var split ${_split}
+           -var out ${_runs}/${name}.txt -var csv ${_runs}/${name}.csv -var restart ${_runs}/sample.restart
+           ${ARGN})
+  if(np EQUAL 1)
+    add_test(NAME thmc_lammps_run_${name} COMMAND thmc_lmp ${args})
+    set_tests_properties(thmc_lammps_run_${name} PROPERTIES ENVIRONMENT "${_mpi_env}")
+  else()
+    add_test(NAME thmc_lammps_run_${name}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS}
+                     $<TARGET_FILE:thmc_lmp> ${MPIEXEC_POSTFLAGS} ${args})
+    set_tests_properties(thmc_lammps_run_${name} PROPERTIES ENVIRONMENT "${_mpi_env}" PROCESSORS ${np})
+  endif()
+  set_tests_properties(thmc_lammps_run_${name} PROPERTIES FIXTURES_SETUP ${name})
+endfunction()
+
+# compare(NAME A B RTOL [FIRST_STEP]): tables A and B agree (counts exactly).
+function(compare name a b rtol)
+  add_test(NAME thmc_lammps_${name}
+           COMMAND thmc_lammps_compare_tables ${_runs}/${a}.txt ${_runs}/${b}.txt ${rtol} ${_counts} ${ARGN})
+  set_tests_properties(thmc_lammps_${name} PROPERTIES FIXTURES_REQUIRED "${a};${b}")
+endfunction()
+
+# 2. Restart mid-run: reading the restart and running on gives the same table, to the bit, as the
+#    second run of the same process; and it continues the uninterrupted run (which differs only by
+#    the force re-evaluation at the start of any run in a deforming box: 1e-4 in stress here).
+run_sample(full 1)
+run_sample(split 1 -var mode split)
+run_sample(first 1 -var mode first)
+set_tests_properties(thmc_lammps_run_first PROPERTIES FIXTURES_SETUP "first;restart_file")
+run_sample(second 1 -var mode second)
+set_tests_properties(thmc_lammps_run_second PROPERTIES FIXTURES_REQUIRED restart_file)
+math(EXPR _after "${_split} + 1")
+compare(restart_continues_run split second 0 ${_after})
+compare(restart_continues_uninterrupted full second 1e-3 ${_after})
+
+# 3. The same sample on 1 and 2 MPI ranks: the same broken-bond counts, the same stress history to
+#    round-off (and a 1-rank restart file continued on 2 ranks).
+if(MPIEXEC_EXECUTABLE)
+  run_sample(full_np2 2)
+  compare(ranks_1_vs_2 full full_np2 1e-9)
+  run_sample(second_np2 2 -var mode second)
+  set_tests_properties(thmc_lammps_run_second_np2 PROPERTIES FIXTURES_REQUIRED restart_file)
+  compare(restart_on_2_ranks split second_np2 1e-9 ${_after})
+else()
+  add_test(NAME thmc_lammps_ranks_1_vs_2
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: no mpiexec found (FindMPI): the 2-rank tests need one")
+  set_tests_properties(thmc_lammps_ranks_1_vs_2 PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
+
+# 4. The plugin form, where this LAMMPS has the PLUGIN package.
+if(THMC_LAMMPS_HAS_PLUGIN)
+  get_target_property(_lmp_lib LAMMPS::lammps LOCATION)
+  find_program(_lmp_exe NAMES lmp lmp_serial lmp_mpi)
+  if(_lmp_exe)
+    add_test(NAME thmc_lammps_plugin
+             COMMAND ${_lmp_exe} -in ${CMAKE_CURRENT_SOURCE_DIR}/../inputs/in.plugin.lmp -log none
+                     -var plugin $<TARGET_FILE:thmc_plugin>)
+    set_tests_properties(thmc_lammps_plugin PROPERTIES PASS_REGULAR_EXPRESSION "pair thmc: [0-9]+ bonds formed")
+  endif()
+endif()

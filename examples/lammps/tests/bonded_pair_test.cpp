@@ -1,0 +1,255 @@
+// A bonded pair under prescribed motion: the forces and torques LAMMPS gets from pair thmc equal
+// the library's (thmc::ContactModel::step driven directly with the same kinematics) to 1e-12.
+//
+// The pair straddles a periodic boundary, rotates about it, spins, and is pulled and pushed with a
+// growing amplitude: its bond is loaded in tension, shear, rolling and twisting until it breaks,
+// then the grains collide. LAMMPS reneighbors every step, so the history goes through fix
+// neigh/history's save / restore every step, and the half neighbor list flips between listing
+// (1, image of 2) and (2, image of 1): the adapter's state transfer between the two sides is
+// exercised, as are the wrap of positions and the ghost exchange.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "atom.h"
+#include "domain.h"
+#include "fix.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "pair_thmc.h"
+#include "thmc_lammps.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using Model = PairThmc::Model;
+using V = thmc::Vec3<double>;
+
+namespace {
+
+constexpr double box = 0.0078125;   // m, periodic cube (2^-7: images of grid positions are exact)
+constexpr double r1 = 1.0e-3, r2 = 0.8e-3;
+constexpr double gap0 = 2.0e-5;     // m, below m_cri w_MH = 0.05 * 1.44e-3: the bond forms
+constexpr double dt = 1.0e-6;       // s
+constexpr int steps = 800;
+constexpr double spin_rate = 2.0e3;  // rad/s, rigid rotation of the pair about z
+constexpr double tilt = 0.3;         // rad, largest elevation of the pair axis
+
+struct Kinematics {
+  V x1, x2, v1, v2, w1, w2;
+};
+
+// Positions on a grid of 2^-50 m, so that a periodic image (x +- box) is exact: LAMMPS's wrap and
+// ghost shift then change no bit, and the comparison sees the adapter alone.
+V on_grid(const V &x) {
+  const double q = std::ldexp(1.0, 50);
+  return {std::nearbyint(x.x * q) / q, std::nearbyint(x.y * q) / q, std::nearbyint(x.z * q) / q};
+}
+
+// Prescribed motion at time t: centre on the x = 0 (= box) face, the axis turning about z, the
+// separation oscillating with an amplitude that grows in time, spins = rigid rotation + offsets.
+Kinematics motion(double t) {
+  const double T = steps * dt;
+  const double period = 60 * dt, om = 2 * M_PI / period;
+  const double amp = 6.0e-5 * std::pow(t / T, 3), damp = 18.0e-5 * t * t / (T * T * T);
+  const double d = r1 + r2 + gap0 + amp * std::sin(om * t);
+  const double dd = damp * std::sin(om * t) + amp * om * std::cos(om * t);
+  // axis: azimuth th turning about z, elevation ph changing sign (so the pair's "upper" sphere,
+  // which decides where the half neighbor list holds it, changes)
+  const double th = spin_rate * t, rate_ph = 3 * M_PI / T, ph = tilt * std::cos(rate_ph * t);
+  const double dph = -tilt * rate_ph * std::sin(rate_ph * t);
+  const V n{std::cos(ph) * std::cos(th), std::cos(ph) * std::sin(th), std::sin(ph)};
+  const V dn = V{-std::cos(ph) * std::sin(th), std::cos(ph) * std::cos(th), 0.0} * spin_rate +
+               V{-std::sin(ph) * std::cos(th), -std::sin(ph) * std::sin(th), std::cos(ph)} * dph;
+  const V c{0.0, 0.5 * box + 2.0e-3 * t / T, 0.5 * box};
+  const V vc{0.0, 2.0e-3 / T, 0.0};
+  Kinematics k;
+  k.x1 = on_grid(c - n * (0.5 * d));
+  k.x2 = on_grid(c + n * (0.5 * d));
+  k.v1 = vc - (n * dd + dn * d) * 0.5;
+  k.v2 = vc + (n * dd + dn * d) * 0.5;
+  // spins: the pair's rigid rotation n x dn/dt, plus offsets that load the bond in shear,
+  // rolling and twisting
+  const V rigid = thmc::cross(n, dn);
+  k.w1 = rigid + V{4.0, -2.5, 3.0};
+  k.w2 = rigid + V{-1.5, 3.5, -2.0};
+  return k;
+}
+
+struct Sample {
+  int step;
+  int listed_from;  // the atom (tag) whose neighbor list holds the pair
+  std::array<double, 3> f1, f2, t1, t2;
+};
+std::vector<Sample> recorded;
+
+// Per-atom environment of the second test: atom 1's salinity rises during the run.
+bool per_atom_environment = false;
+double salinity_1(double t) { return 2.0 + 6.0 * t / (steps * dt); }
+void set_environment(LAMMPS *lmp, double t) {
+  Atom *atom = lmp->atom;
+  int flag = 0, cols = 0;
+  const char *names[3] = {"thmc_temperature", "thmc_pore_pressure", "thmc_salinity"};
+  const double value1[3] = {277.0, 9.0e6, salinity_1(t)}, value2[3] = {279.0, 11.0e6, 4.0};
+  for (int k = 0; k < 3; ++k) {
+    double *d = atom->dvector[atom->find_custom(names[k], flag, cols)];
+    d[atom->map(1)] = value1[k];
+    d[atom->map(2)] = value2[k];
+  }
+}
+thmc::Environment<double> mean_environment(double t) {
+  return {0.5 * (277.0 + 279.0), 0.5 * (9.0e6 + 11.0e6), 0.5 * (salinity_1(t) + 4.0)};
+}
+
+void set_atom(LAMMPS *lmp, int tag, const V &x, const V &v, const V &w) {
+  Atom *atom = lmp->atom;
+  const int i = atom->map(tag);
+  ASSERT_GE(i, 0);
+  ASSERT_LT(i, atom->nlocal);
+  atom->x[i][0] = x.x; atom->x[i][1] = x.y; atom->x[i][2] = x.z;
+  lmp->domain->remap(atom->x[i], atom->image[i]);
+  atom->v[i][0] = v.x; atom->v[i][1] = v.y; atom->v[i][2] = v.z;
+  atom->omega[i][0] = w.x; atom->omega[i][1] = w.y; atom->omega[i][2] = w.z;
+}
+
+// fix prescribe: sets both atoms' kinematics at the start of every step and records forces and
+// torques at its end (after the reverse communication of ghost forces).
+class FixPrescribe : public Fix {
+ public:
+  FixPrescribe(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {}
+  int setmask() override { return FixConst::INITIAL_INTEGRATE | FixConst::END_OF_STEP; }
+  void initial_integrate(int) override {
+    const Kinematics k = motion(static_cast<double>(update->ntimestep) * dt);
+    set_atom(lmp, 1, k.x1, k.v1, k.w1);
+    set_atom(lmp, 2, k.x2, k.v2, k.w2);
+    if (per_atom_environment) set_environment(lmp, static_cast<double>(update->ntimestep) * dt);
+  }
+  void end_of_step() override {
+    const int i = atom->map(1), j = atom->map(2);
+    const NeighList *list = force->pair->list;
+    Sample s{static_cast<int>(update->ntimestep), list->numneigh[i] > 0 ? 1 : 2, {}, {}, {}, {}};
+    for (int c = 0; c < 3; ++c) {
+      s.f1[c] = atom->f[i][c];
+      s.f2[c] = atom->f[j][c];
+      s.t1[c] = atom->torque[i][c];
+      s.t2[c] = atom->torque[j][c];
+    }
+    recorded.push_back(s);
+  }
+};
+Fix *prescribe_creator(LAMMPS *lmp, int narg, char **arg) { return new FixPrescribe(lmp, narg, arg); }
+
+double relative_error(const std::array<double, 3> &a, const V &b) {
+  const double d = std::sqrt((a[0] - b.x) * (a[0] - b.x) + (a[1] - b.y) * (a[1] - b.y) + (a[2] - b.z) * (a[2] - b.z));
+  const double s = thmc::norm(b);
+  return s > 0 ? d / s : d;  // exact zero expected where the library gives zero
+}
+
+// Runs the pair in LAMMPS (pair_style arguments `style`), then drives the library alone with the
+// same kinematics and checks every step; update_every > 0: the bond follows the environment.
+void run_and_compare(const std::string &style, int update_every) {
+  recorded.clear();
+  const char *args[] = {"thmc_bonded_pair", "-log", "none", "-screen", "none", "-nocite"};
+  auto *lmp = new LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
+  thmc_register(lmp);
+  (*lmp->modify->fix_map)["prescribe"] = &prescribe_creator;
+  const Kinematics k0 = motion(0.0);
+  for (const std::string line :
+       {"units si", "atom_style sphere", "boundary p p p", "newton on", "comm_modify vel yes",
+        "atom_modify map array", "region box block 0 0.0078125 0 0.0078125 0 0.0078125", "create_box 1 box",
+        "create_atoms 1 single 0.002 0.004 0.004", "create_atoms 1 single 0.005 0.004 0.004",
+        "set atom 1 diameter 0.002", "set atom 2 diameter 0.0016", "set group all density 2650",
+        "fix env all property/atom d_thmc_temperature d_thmc_pore_pressure d_thmc_salinity ghost yes",
+        "neighbor 0.0002 bin", "neigh_modify every 1 delay 0 check no"})
+    lmp->input->one(line);
+  lmp->input->one("pair_style thmc " + style);
+  for (const std::string line : {"pair_coeff * *", "timestep 1.0e-6"}) lmp->input->one(line);
+  set_atom(lmp, 1, k0.x1, k0.v1, k0.w1);
+  set_atom(lmp, 2, k0.x2, k0.v2, k0.w2);
+  if (per_atom_environment) set_environment(lmp, 0.0);
+  lmp->input->one("fix form all thmc/form");
+  lmp->input->one("fix move all prescribe");
+  lmp->input->one("run " + std::to_string(steps));
+  delete lmp;
+
+  // The library alone, same kinematics, same parameters (library defaults).
+  const thmc::ContactParameters<double> params{};
+  const thmc::BondParameters<double> bond{};
+  const thmc::Environment<double> env0 =
+      per_atom_environment ? mean_environment(0.0) : thmc::Environment<double>{278.0, 10.0e6, 3.0};
+  const auto hydrate = thmc::hydrate_properties(env0);
+  const thmc::ContactFrame<double> f0 =
+      thmc::contact_frame(thmc::PairKinematics<double>{k0.x1, k0.x2, k0.v1, k0.v2, k0.w1, k0.w2, r1, r2});
+  ASSERT_TRUE(thmc::forms_bond(r1, r2, f0.gap, bond.radius_multiplier, bond.critical_slenderness));
+  Model::State state =
+      Model::create_bond(Model::State{}, thmc::bond_properties(r1, r2, f0.gap, bond, hydrate), hydrate.youngs_modulus);
+
+  ASSERT_EQ(recorded.size(), static_cast<size_t>(steps));
+  double worst = 0.0;
+  int intact_steps = 0, broken_steps = 0, overlap_steps = 0, listed_from_2 = 0, intact_from_2 = 0, updates = 0;
+  for (const Sample &s : recorded) {
+    const Kinematics k = motion(s.step * dt);
+    if (update_every > 0 && s.step % update_every == 0 && Model::bonded(state)) {
+      state = Model::update_environment(state, thmc::hydrate_properties(mean_environment(s.step * dt)));
+      ++updates;
+    }
+    const thmc::PairKinematics<double> kin{k.x1, k.x2, k.v1, k.v2, k.w1, k.w2, r1, r2};
+    const Model::StepResult r = Model::step(params, state, kin, dt, s.step);
+    state = r.state;
+    intact_steps += Model::bonded(state) ? 1 : 0;
+    broken_steps += state.bond_status == thmc::BondStatus::broken ? 1 : 0;
+    overlap_steps += thmc::contact_frame(kin).gap < 0 ? 1 : 0;
+    listed_from_2 += s.listed_from == 2 ? 1 : 0;
+    intact_from_2 += s.listed_from == 2 && Model::bonded(state) ? 1 : 0;
+    const double e[4] = {relative_error(s.f1, r.forces.force_i), relative_error(s.f2, -r.forces.force_i),
+                         relative_error(s.t1, r.forces.torque_i), relative_error(s.t2, r.forces.torque_j)};
+    for (double x : e) {
+      worst = std::fmax(worst, x);
+      EXPECT_LE(x, 1e-12) << "step " << s.step << " intact " << Model::bonded(state);
+    }
+  }
+  // The run covered what it is meant to: an intact, loaded bond carried across the flips of the
+  // list, its failure, and collisions after.
+  EXPECT_GE(intact_steps, 50);
+  EXPECT_GE(broken_steps, 50);
+  EXPECT_GE(overlap_steps, 20);
+  EXPECT_GE(intact_from_2, 20);
+  EXPECT_GE(intact_steps - intact_from_2, 20);
+  EXPECT_GE(steps - listed_from_2, 50);
+  if (update_every > 0) {
+    EXPECT_GE(updates, 3);
+  }
+  std::printf("bonded pair (%s): %d intact steps (%d listed from atom 2, %d environment updates), %d after "
+              "breakage (failure side %d, term %d; %d overlapping), %d of %d steps listed from atom 2; worst "
+              "relative difference %.3g\n",
+              style.c_str(), intact_steps, intact_from_2, updates, broken_steps,
+              static_cast<int>(state.failure_side), static_cast<int>(state.failure_term), overlap_steps,
+              listed_from_2, steps, worst);
+}
+
+TEST(LammpsBondedPair, ForcesAndTorquesEqualTheLibrary) {
+  per_atom_environment = false;
+  run_and_compare("environment 278.0 10.0e6 3.0", 0);
+}
+
+// Per-atom T, P, w (the bond sees the mean of its grains), salinity rising in time, the bond's
+// properties following it every 25 steps (thmc::ContactModel::update_environment).
+TEST(LammpsBondedPair, PerAtomEnvironmentFollowedByTheBond) {
+  per_atom_environment = true;
+  run_and_compare("environment/atom update 25", 25);
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int rc = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return rc;
+}
