@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -29,11 +30,32 @@ private:
 
 namespace detail {
 
+/// The shortest decimal form of value that reads back to the same number (0.6, not
+/// 0.59999999999999998); doubles are read back as doubles.
+inline std::string shortest_decimal(long double value) {
+  if (!std::isfinite(value)) {
+    std::ostringstream os;
+    os << value;
+    return os.str();
+  }
+  const bool is_double = static_cast<long double>(static_cast<double>(value)) == value;
+  std::string text;
+  for (int digits = 1; digits <= 21; ++digits) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << value;
+    text = os.str();
+    const bool same = is_double ? std::strtod(text.c_str(), nullptr) == static_cast<double>(value)
+                                : std::strtold(text.c_str(), nullptr) == value;
+    if (same) break;
+  }
+  return text;
+}
+
 [[noreturn]] inline void throw_invalid(const char* parameter, long double value, const char* unit,
                                        const std::string& requirement) {
   std::ostringstream os;
-  os.precision(17);
-  os << "thmc: invalid " << parameter << " = " << value;
+  os << "thmc: invalid " << parameter << " = " << shortest_decimal(value);
   if (unit != nullptr && unit[0] != '\0') os << ' ' << unit;
   os << " (" << requirement << ')';
   throw invalid_argument(parameter, value, os.str());
@@ -64,8 +86,7 @@ void require_in_range(const char* parameter, Real value, Real lo, Real hi, const
   const bool ok = (lo_open ? value > lo : value >= lo) && value <= hi;
   if (!ok) {
     std::ostringstream os;
-    os.precision(17);
-    os << "must be in " << (lo_open ? '(' : '[') << lo << ", " << hi << ']';
+    os << "must be in " << (lo_open ? '(' : '[') << shortest_decimal(lo) << ", " << shortest_decimal(hi) << ']';
     throw_invalid(parameter, value, unit, os.str());
   }
 }
