@@ -1,0 +1,99 @@
+"""The package itself: version, docstrings with units, and type stubs that match the runtime API."""
+import ast
+import enum
+import inspect
+import pathlib
+import re
+
+import pytest
+
+import thmc
+
+STUB = pathlib.Path(thmc.__file__).with_name("__init__.pyi")
+
+
+def stub_tree():
+    return ast.parse(STUB.read_text())
+
+
+def test_version_matches_the_cpp_headers_and_the_distribution():
+    assert thmc.__version__ == "0.1.0"
+    try:
+        from importlib.metadata import PackageNotFoundError, version
+        assert version("thmc") == thmc.__version__
+    except PackageNotFoundError:  # imported from a build tree, not installed
+        pass
+
+
+def test_stub_file_is_installed_with_py_typed():
+    assert STUB.is_file() and STUB.with_name("py.typed").is_file()
+
+
+def test_every_public_name_is_in_the_stubs():
+    defined = set()
+    for node in stub_tree().body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            defined.add(node.name)
+        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            defined.add(node.target.id)
+        elif isinstance(node, ast.Assign):
+            defined.update(t.id for t in node.targets if isinstance(t, ast.Name))
+    missing = sorted(set(thmc.__all__) - defined)
+    assert not missing, f"not in __init__.pyi: {missing}"
+
+
+def runtime_parameters(function):
+    """Parameter names of a pybind11 function, from its signature line, or of a Python function."""
+    if inspect.isfunction(function):
+        return list(inspect.signature(function).parameters)
+    first = function.__doc__.splitlines()[0]
+    inside = first[first.index("(") + 1:first.rindex(") ->")]
+    return [part.split(":")[0].strip() for part in re.split(r",\s*(?![^\[\(]*[\]\)])", inside) if part.strip()]
+
+
+def test_stub_signatures_match_the_runtime():
+    for node in stub_tree().body:
+        if isinstance(node, ast.FunctionDef) and hasattr(thmc, node.name):
+            stub_args = [a.arg for a in node.args.args]
+            assert stub_args == runtime_parameters(getattr(thmc, node.name)), node.name
+
+
+def test_stub_enums_and_named_tuples_match_the_runtime():
+    for node in stub_tree().body:
+        if not isinstance(node, ast.ClassDef) or not hasattr(thmc, node.name):
+            continue
+        runtime = getattr(thmc, node.name)
+        bases = [b.attr if isinstance(b, ast.Attribute) else b.id for b in node.bases]
+        if "IntEnum" in bases:
+            members = {n.targets[0].id: n.value.value for n in node.body if isinstance(n, ast.Assign)}
+            assert issubclass(runtime, enum.IntEnum)
+            assert members == {m.name: int(m) for m in runtime}, node.name
+        elif "NamedTuple" in bases:
+            fields = tuple(n.target.id for n in node.body if isinstance(n, ast.AnnAssign))
+            assert fields == runtime._fields, node.name
+
+
+def test_public_functions_have_docstrings_with_units_or_equations():
+    undocumented = []
+    for name in thmc.__all__:
+        obj = getattr(thmc, name)
+        if callable(obj) and not isinstance(obj, type):
+            doc = obj.__doc__ or ""
+            if len(doc) < 40 or not re.search(r"\[[^\]]*\]|eq\.|eqs\.|Table", doc):
+                undocumented.append(name)
+    assert not undocumented, f"docstrings without a unit [..] or an equation: {undocumented}"
+
+
+@pytest.mark.parametrize("name", ["Zone", "Normalisation", "BondStatus", "FailureSide", "FailureTerm"])
+def test_enums_live_in_the_thmc_namespace(name):
+    assert getattr(thmc, name).__module__ == "thmc"
+
+
+def test_readme_examples_run(tmp_path, monkeypatch):
+    readme = pathlib.Path(__file__).resolve().parents[1] / "README.md"
+    blocks = re.findall(r"```python\n(.*?)```", readme.read_text(), re.S)
+    assert blocks
+    monkeypatch.chdir(tmp_path)  # the examples may write files
+    namespace = {}
+    for block in blocks:
+        exec(compile(block, str(readme), "exec"), namespace)  # noqa: S102
