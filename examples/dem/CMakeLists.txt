@@ -1,0 +1,35 @@
+# The reference DEM: a small sphere DEM that uses thmc exactly as a host code does.
+add_library(thmc_dem_core STATIC
+  src/config.cpp src/physics.cpp src/protocol.cpp src/analysis.cpp src/output.cpp)
+target_include_directories(thmc_dem_core PUBLIC src)
+target_link_libraries(thmc_dem_core PUBLIC thmc::thmc PRIVATE thmc_project_options)
+target_compile_features(thmc_dem_core PUBLIC cxx_std_17)
+# The DEM is built and run on the same machine: tuning for it is worth ~1.5x (AVX2/FMA in the kernel).
+option(THMC_DEM_NATIVE "Build the reference DEM with -march=native" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native THMC_DEM_HAS_MARCH_NATIVE)
+if(THMC_DEM_NATIVE AND THMC_DEM_HAS_MARCH_NATIVE)
+  target_compile_options(thmc_dem_core PUBLIC -march=native)
+endif()
+
+add_executable(thmc_dem src/main.cpp)
+target_link_libraries(thmc_dem PRIVATE thmc_dem_core thmc_project_options)
+
+if(THMC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(thmc_dem_test tests/dem_test.cpp)
+  target_link_libraries(thmc_dem_test PRIVATE thmc_dem_core thmc_project_options GTest::gtest_main)
+  gtest_discover_tests(thmc_dem_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS dem)
+  # The command line fails fast, naming the key.
+  add_test(NAME thmc_dem_cli_unknown_key COMMAND thmc_dem sample.partcles=10)
+  set_tests_properties(thmc_dem_cli_unknown_key PROPERTIES LABELS dem
+                       PASS_REGULAR_EXPRESSION "unknown key 'sample.partcles'")
+  add_test(NAME thmc_dem_cli_negative_size COMMAND thmc_dem sample.mean_radius=-1e-4)
+  set_tests_properties(thmc_dem_cli_negative_size PROPERTIES LABELS dem
+                       PASS_REGULAR_EXPRESSION "key 'sample.mean_radius' = '-1e-4' m: must be > 0")
+  add_test(NAME thmc_dem_cli_impossible_saturation COMMAND thmc_dem hydrate.saturation=1.5)
+  set_tests_properties(thmc_dem_cli_impossible_saturation PROPERTIES LABELS dem
+                       PASS_REGULAR_EXPRESSION "key 'hydrate.saturation' = '1.5': must be > 0 and <= 1")
+endif()

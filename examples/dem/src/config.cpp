@@ -1,0 +1,212 @@
+#include "config.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <variant>
+
+namespace dem {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// One configuration key: where it lives in Config, its unit, its allowed range or values.
+struct Key {
+  const char* name;
+  std::variant<double Config::*, std::int64_t Config::*, bool Config::*, std::string Config::*> field;
+  const char* unit;
+  double lo, hi;           // numbers: lo <= v <= hi (lo_open: lo < v)
+  bool lo_open;
+  const char* choices;     // strings: "a|b|c", or nullptr for any text
+  const char* meaning;
+};
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> k = {
+      {"test", &Config::test, "", 0, 0, false, "ic|ctc|csr|prepare", "stress path (prepare: stop after the sample)"},
+      {"sample.particles", &Config::particles, "", 2, 5e6, false, nullptr, "number of spheres"},
+      {"sample.mean_radius", &Config::mean_radius, "m", 0, inf, true, nullptr, "mean sphere radius"},
+      {"sample.radius_spread", &Config::radius_spread, "", 0, 0.9, false, nullptr, "radii uniform in mean (1 +- spread)"},
+      {"sample.aspect", &Config::aspect, "", 0.2, 5, false, nullptr, "height / width (CTC: 2)"},
+      {"sample.target_void_ratio", &Config::target_void_ratio, "", 0.3, 3, false, nullptr, "sets the sample width"},
+      {"sample.initial_solid_fraction", &Config::initial_solid_fraction, "", 0.01, 0.4, false, nullptr, "solid fraction of the generated cloud"},
+      {"sample.density", &Config::density, "kg/m^3", 0, inf, true, nullptr, "grain density"},
+      {"sample.seed", &Config::seed, "", 0, 9e18, false, nullptr, "random seed of the generator"},
+      {"sample.prepare_stress", &Config::prepare_stress, "Pa", 0, inf, true, nullptr, "vertical stress of the 1-D compression"},
+      {"sample.prepare_friction", &Config::prepare_friction, "", 0, 10, false, nullptr, "friction while the sample is prepared"},
+      {"sample.prepare_strain_rate", &Config::prepare_strain_rate, "1/s", 0, inf, true, nullptr, "wall strain rate while the cloud compacts"},
+      {"sample.prepare_tolerance", &Config::prepare_tolerance, "", 0, 1, true, nullptr, "equilibrium: mean unbalanced / mean contact force"},
+      {"sample.file", &Config::sample_file, "", 0, 0, false, nullptr, "start from this prepared sample (test=prepare writes one)"},
+      {"grain.youngs_modulus", &Config::youngs_modulus, "Pa", 0, inf, true, nullptr, "E_p"},
+      {"grain.stiffness_ratio", &Config::stiffness_ratio, "", 0, inf, true, nullptr, "xi = K_np / K_sp"},
+      {"grain.rolling_coefficient", &Config::rolling_coefficient, "", 0, 1, true, nullptr, "beta, R_c = beta R"},
+      {"grain.crushing_coefficient", &Config::crushing_coefficient, "", 0, inf, false, nullptr, "zeta_c"},
+      {"grain.friction", &Config::friction, "", 0, 10, false, nullptr, "mu"},
+      {"hydrate.enabled", &Config::hydrate, "", 0, 0, false, nullptr, "false: pure sand, no bonds"},
+      {"hydrate.temperature", &Config::temperature, "K", 0, inf, true, nullptr, "T"},
+      {"hydrate.pore_pressure", &Config::pore_pressure, "Pa", 0, inf, true, nullptr, "P"},
+      {"hydrate.salinity", &Config::salinity, "wt%", 0, 26.4, false, nullptr, "w, NaCl"},
+      {"hydrate.normalisation", &Config::normalisation, "", 0, 0, false, "published|exact|geometric", "reading of eqs. 21/22"},
+      {"hydrate.saturation", &Config::saturation, "", 0, 1, true, nullptr, "target S_MH; lambda is solved from it"},
+      {"hydrate.critical_slenderness", &Config::critical_slenderness, "", 0, inf, false, nullptr, "m_cri: bond where g <= m_cri w_MH"},
+      {"hydrate.slenderness_floor", &Config::slenderness_floor, "", 0, inf, true, nullptr, "m_floor of the bond stiffness"},
+      {"hydrate.bond_poisson_ratio", &Config::bond_poisson_ratio, "", -1, 0.5, true, nullptr, "nu_b"},
+      {"load.final_stress", &Config::final_stress, "Pa", 0, inf, true, nullptr, "IC and CSR end at this p'"},
+      {"load.log_stress_rate", &Config::log_stress_rate, "1/s", 0, inf, true, nullptr, "IC / CTC consolidation: d ln(target)/dt"},
+      {"load.confining_stress", &Config::confining_stress, "Pa", 0, inf, true, nullptr, "CTC confining stress"},
+      {"load.final_strain", &Config::final_strain, "", 0, 0.9, true, nullptr, "CTC and CSR end at this axial strain"},
+      {"load.axial_strain_rate", &Config::axial_strain_rate, "1/s", 0, inf, true, nullptr, "CTC shear and CSR"},
+      {"load.stress_ratio", &Config::stress_ratio, "", 0, 1, true, nullptr, "CSR sigma3 / sigma1"},
+      {"numerics.damping", &Config::damping, "", 0, 1, false, nullptr, "local non-viscous damping"},
+      {"numerics.density_scaling", &Config::density_scaling, "", 0, inf, true, nullptr, "mass multiplier (quasi-static runs)"},
+      {"numerics.time_step_safety", &Config::time_step_safety, "", 0, 1, true, nullptr, "dt = safety * critical step"},
+      {"numerics.skin", &Config::skin, "", 0, 2, true, nullptr, "neighbour-list skin / mean radius"},
+      {"numerics.servo_gain", &Config::servo_gain, "", 0, 1, true, nullptr, "share of the stress error a wall corrects per step"},
+      {"numerics.servo_max_strain_rate", &Config::servo_max_strain_rate, "1/s", 0, inf, true, nullptr, "stress-controlled walls never move faster"},
+      {"numerics.max_steps", &Config::max_steps, "", 1, 9e18, false, nullptr, "hard stop"},
+      {"output.dir", &Config::out, "", 0, 0, false, nullptr, "output directory"},
+      {"output.sample_interval", &Config::sample_interval, "steps", 1, 1e9, false, nullptr, "steps between time-series rows"},
+      {"output.checkpoint_interval", &Config::checkpoint_interval, "steps", 0, 9e18, false, nullptr, "steps between checkpoints (0: none)"},
+      {"output.vtk_interval", &Config::vtk_interval, "steps", 0, 9e18, false, nullptr, "steps between VTK frames (0: none)"},
+      {"output.progress_interval", &Config::progress_interval, "s", 0, inf, false, nullptr, "seconds between progress lines (0: none)"},
+  };
+  return k;
+}
+
+const Key& find(const std::string& name, const std::string& origin) {
+  for (const Key& k : keys())
+    if (name == k.name) return k;
+  throw config_error(origin + ": unknown key '" + name + "' (thmc_dem --help lists the keys)");
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+[[noreturn]] void bad(const Key& k, const std::string& value, const std::string& origin, const std::string& why) {
+  std::string unit = k.unit[0] ? std::string(" ") + k.unit : "";
+  throw config_error(origin + ": key '" + k.name + "' = '" + value + "'" + unit + ": " + why);
+}
+
+void check_range(const Key& k, double v, const std::string& text, const std::string& origin) {
+  if (!std::isfinite(v)) bad(k, text, origin, "must be finite");
+  const bool low = k.lo_open ? !(v > k.lo) : !(v >= k.lo);
+  if (low || v > k.hi) {
+    std::ostringstream os;
+    os << "must be " << (k.lo_open ? "> " : ">= ") << k.lo;
+    if (k.hi != inf) os << " and <= " << k.hi;
+    bad(k, text, origin, os.str());
+  }
+}
+
+void set(Config& c, const Key& k, const std::string& value, const std::string& origin) {
+  if (auto d = std::get_if<double Config::*>(&k.field)) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0') bad(k, value, origin, "not a number");
+    check_range(k, v, value, origin);
+    c.**d = v;
+  } else if (auto i = std::get_if<std::int64_t Config::*>(&k.field)) {
+    char* end = nullptr;
+    const long long v = std::strtoll(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0') bad(k, value, origin, "not an integer");
+    check_range(k, double(v), value, origin);
+    c.**i = v;
+  } else if (auto b = std::get_if<bool Config::*>(&k.field)) {
+    if (value == "true" || value == "1") c.**b = true;
+    else if (value == "false" || value == "0") c.**b = false;
+    else bad(k, value, origin, "must be true or false");
+  } else {
+    const auto s = std::get<std::string Config::*>(k.field);
+    if (k.choices) {
+      const std::string allowed = std::string("|") + k.choices + "|";
+      if (value.empty() || value.find('|') != std::string::npos ||
+          allowed.find("|" + value + "|") == std::string::npos)
+        bad(k, value, origin, std::string("must be one of ") + k.choices);
+    }
+    c.*s = value;
+  }
+}
+
+// The shortest of 15 and 17 significant digits that reads back exactly.
+std::string number(double v) {
+  for (int digits : {15, 17}) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    if (digits == 17 || std::strtod(os.str().c_str(), nullptr) == v) return os.str();
+  }
+  return "";
+}
+
+std::string format(const Config& c, const Key& k) {
+  std::ostringstream os;
+  if (auto d = std::get_if<double Config::*>(&k.field)) os << number(c.**d);
+  else if (auto i = std::get_if<std::int64_t Config::*>(&k.field)) os << c.**i;
+  else if (auto b = std::get_if<bool Config::*>(&k.field)) os << (c.**b ? "true" : "false");
+  else os << c.*std::get<std::string Config::*>(k.field);
+  return os.str();
+}
+
+}  // namespace
+
+void apply_assignment(Config& c, const std::string& assignment, const std::string& origin) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) throw config_error(origin + ": expected key = value, got '" + assignment + "'");
+  const std::string key = trim(assignment.substr(0, eq));
+  set(c, find(key, origin), trim(assignment.substr(eq + 1)), origin);
+}
+
+void apply_text(Config& c, const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::string t = trim(line.substr(0, line.find('#')));
+    if (!t.empty()) apply_assignment(c, t, origin + ":" + std::to_string(n));
+  }
+}
+
+void validate(const Config& c) {
+  if (c.test == "ctc" && !(c.confining_stress > c.prepare_stress))
+    bad(find("load.confining_stress", ""), format(c, find("load.confining_stress", "")), "config",
+        "must exceed sample.prepare_stress");
+  if (c.test != "ctc" && c.test != "prepare" && !(c.final_stress > c.prepare_stress))
+    bad(find("load.final_stress", ""), format(c, find("load.final_stress", "")), "config",
+        "must exceed sample.prepare_stress");
+}
+
+std::string to_text(const Config& c) {
+  std::string s;
+  for (const Key& k : keys()) s += std::string(k.name) + " = " + format(c, k) + "\n";
+  return s;
+}
+
+std::vector<std::string> sample_keys() {
+  std::vector<std::string> v;
+  for (const Key& k : keys()) {
+    const std::string n = k.name;
+    if ((n.rfind("sample.", 0) == 0 && n != "sample.file") || n.rfind("grain.", 0) == 0 ||
+        n == "numerics.density_scaling")
+      v.push_back(n);
+  }
+  return v;
+}
+
+std::string value_of(const Config& c, const std::string& key) { return format(c, find(key, "config")); }
+
+std::string describe_keys() {
+  Config defaults;
+  std::ostringstream os;
+  for (const Key& k : keys()) {
+    os << "  " << k.name << " = " << format(defaults, k);
+    if (k.unit[0]) os << " [" << k.unit << "]";
+    if (k.choices) os << " (" << k.choices << ")";
+    os << "  " << k.meaning << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace dem

@@ -1,0 +1,367 @@
+// Reference DEM: the test protocol (preparation, hydrate formation, IC / CTC / CSR), the rows of
+// the time series and the checkpoint format.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#include "dem.hpp"
+
+namespace dem {
+namespace {
+
+constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', '1'};
+
+thmc::Normalisation normalisation(const std::string& s) {
+  if (s == "geometric") return thmc::Normalisation::geometric;
+  if (s == "exact") return thmc::Normalisation::exact;
+  return thmc::Normalisation::published;
+}
+
+// (2 N_c - N_p1) / (N_p - N_p1 - N_p0) from the per-particle contact counts.
+double mechanical_coordination(const std::vector<std::uint32_t>& count, std::int64_t contacts) {
+  std::int64_t p0 = 0, p1 = 0;
+  for (std::uint32_t c : count) p0 += c == 0, p1 += c == 1;
+  const double rattlers_out = double(std::int64_t(count.size()) - p1 - p0);
+  return rattlers_out > 0 ? double(2 * contacts - p1) / rattlers_out : 0.0;
+}
+
+double von_mises(double xx, double yy, double zz, double xy, double xz, double yz) {
+  return std::sqrt(0.5 * ((xx - yy) * (xx - yy) + (yy - zz) * (yy - zz) + (zz - xx) * (zz - xx)) +
+                   3 * (xy * xy + xz * xz + yz * yz));
+}
+
+// Checkpoint archives: one field list (Simulation::serialise) drives both directions.
+struct Writer {
+  std::string bytes;
+  template <class T> void operator()(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T> void operator()(const std::vector<T>& v) {
+    (*this)(std::uint64_t(v.size()));
+    if (!v.empty()) bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+};
+struct Reader {
+  const std::string& bytes;
+  std::size_t at;
+  void take(void* out, std::size_t n) {
+    if (bytes.size() - at < n) throw config_error("checkpoint: truncated or not a checkpoint of this program");
+    if (n > 0) std::memcpy(out, bytes.data() + at, n);  // an empty vector's data() may be null
+    at += n;
+  }
+  template <class T> void operator()(T& v) { take(&v, sizeof(T)); }
+  template <class T> void operator()(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    (*this)(n);
+    if (n > (bytes.size() - at) / sizeof(T)) throw config_error("checkpoint: truncated");
+    v.resize(std::size_t(n));
+    take(v.data(), std::size_t(n) * sizeof(T));
+  }
+};
+
+}  // namespace
+
+// ---- construction ----
+
+Simulation::Simulation(const Config& config) : cfg_(config) {
+  validate(cfg_);
+  set_parameters();
+  if (!cfg_.sample_file.empty()) {
+    load_sample(cfg_.sample_file);
+    return;
+  }
+  generate();
+  enter_stage(Stage::compress_1d);
+}
+
+Simulation::Simulation(const Config& config, NoSample) : cfg_(config) { set_parameters(); }
+
+void Simulation::set_parameters() {
+  params_.particle = {cfg_.youngs_modulus, cfg_.stiffness_ratio, cfg_.rolling_coefficient, cfg_.crushing_coefficient,
+                      stage_ == Stage::compress_1d ? cfg_.prepare_friction : cfg_.friction};
+  params_.bond_poisson_ratio = cfg_.bond_poisson_ratio;
+  try {
+    thmc::validate(params_);
+  } catch (const thmc::invalid_argument& e) {
+    throw config_error(std::string("config: ") + e.what());
+  }
+}
+
+Simulation Simulation::resume(const std::string& file, const std::vector<std::string>& overrides) {
+  const std::string bytes = read_file(file);
+  Simulation s(Config{}, NoSample{});
+  s.restore(bytes);
+  for (const std::string& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    const std::string k = key.substr(0, key.find_last_not_of(" \t") + 1);
+    if (k.rfind("output.", 0) != 0 && k != "numerics.max_steps")
+      throw config_error("command line: key '" + k + "' cannot change when a run resumes (only output.* and numerics.max_steps)");
+    apply_assignment(s.cfg_, o, "command line");
+  }
+  return s;
+}
+
+void Simulation::load_sample(std::string file) {  // a copy: restore() replaces cfg_
+  const Config wanted = cfg_;
+  restore(read_file(file));
+  if (stage_ != Stage::done || cfg_.test != "prepare")
+    throw config_error("config: key 'sample.file' = '" + file + "': not a prepared sample (run test=prepare)");
+  for (const std::string& k : sample_keys())
+    if (value_of(cfg_, k) != value_of(wanted, k))
+      throw config_error("config: key '" + k + "' = " + value_of(wanted, k) + " differs from the sample file's " +
+                         value_of(cfg_, k) + " (sample.file = " + file + ")");
+  cfg_ = wanted;
+  rows_.clear();
+  wall_seconds_ = cpu_seconds_ = load_wall_seconds_ = load_cpu_seconds_ = 0;  // this run's time only
+  load_steps_timed_ = 0;
+  after_preparation();
+}
+
+// ---- stages ----
+
+void Simulation::set_ramp(double from, double to) {
+  ramp_from_ = from;
+  ramp_to_ = to;
+  ramp_start_ = time_;
+}
+
+void Simulation::enter_stage(Stage s) {
+  stage_ = s;
+  stage_start_time_ = time_;
+  stage_start_step_ = step_;
+  set_parameters();
+  auto stress = [&](int a, double target, double rate) {
+    axes_[a].mode = WallMode::stress;
+    axes_[a].target = target;
+    axes_[a].max_strain_rate = rate;
+  };
+  if (s == Stage::compress_1d) {
+    axes_[0].mode = axes_[1].mode = WallMode::fixed;
+    stress(2, cfg_.prepare_stress, cfg_.prepare_strain_rate);
+  } else if (s == Stage::consolidate) {  // CTC: isotropic ramp to the confining stress
+    set_ramp(cfg_.prepare_stress, cfg_.confining_stress);
+    for (int a = 0; a < 3; ++a) stress(a, ramp_from_, cfg_.servo_max_strain_rate);
+  } else if (s == Stage::load) {
+    if (cfg_.test == "ic") {
+      set_ramp(cfg_.prepare_stress, cfg_.final_stress);
+      for (int a = 0; a < 3; ++a) stress(a, ramp_from_, cfg_.servo_max_strain_rate);
+    } else {  // ctc shear, csr: axial walls at a constant strain rate
+      const double lateral = cfg_.test == "ctc" ? cfg_.confining_stress : cfg_.stress_ratio * wall_stress(2);
+      for (int a = 0; a < 2; ++a) stress(a, lateral, cfg_.servo_max_strain_rate);
+      axes_[2].mode = WallMode::strain_rate;
+      axes_[2].target = cfg_.axial_strain_rate;
+    }
+  }
+  ref_height_ = axes_[2].hi - axes_[2].lo;
+  ref_volume_ = (axes_[0].hi - axes_[0].lo) * (axes_[1].hi - axes_[1].lo) * ref_height_;
+}
+
+void Simulation::after_preparation() {
+  if (cfg_.test == "prepare") {
+    stage_ = Stage::done;
+    return;
+  }
+  if (cfg_.hydrate) form_hydrate();
+  enter_stage(cfg_.test == "ctc" ? Stage::consolidate : Stage::load);
+}
+
+void Simulation::update_targets() {
+  for (int a = 0; a < 3; ++a)
+    if (axes_[a].mode == WallMode::stress && ramp_to_ > 0 &&
+        (stage_ == Stage::consolidate || (stage_ == Stage::load && cfg_.test == "ic")))
+      axes_[a].target = std::min(ramp_to_, ramp_from_ * std::exp(cfg_.log_stress_rate * (time_ - ramp_start_)));
+  if (stage_ == Stage::load && cfg_.test == "csr")
+    axes_[0].target = axes_[1].target = cfg_.stress_ratio * wall_stress(2);
+}
+
+double Simulation::unbalanced_ratio() const {
+  if (measure_.contacts == 0 || measure_.contact_force <= 0) return 1.0;
+  return (measure_.unbalanced / double(size())) / (measure_.contact_force / double(measure_.contacts));
+}
+
+bool Simulation::stage_finished() {
+  const Row& row = rows_.back();
+  auto near = [](double value, double target) { return std::fabs(value / target - 1) < 0.01; };
+  const bool quiet = unbalanced_ratio() < cfg_.prepare_tolerance;
+  switch (stage_) {
+    case Stage::compress_1d:
+      return near(wall_stress(2), cfg_.prepare_stress) && quiet && step_ - stage_start_step_ > 1000;
+    case Stage::consolidate:
+      return near(row.sx, ramp_to_) && near(row.sy, ramp_to_) && near(row.sz, ramp_to_) && quiet;
+    case Stage::load:
+      if (cfg_.test == "ic") return near(row.sx, ramp_to_) && near(row.sy, ramp_to_) && near(row.sz, ramp_to_);
+      if (cfg_.test == "ctc") return row.eps_a >= cfg_.final_strain;
+      return row.p >= cfg_.final_stress || row.eps_a >= cfg_.final_strain;
+    case Stage::done: break;
+  }
+  return true;
+}
+
+void Simulation::next_stage() {
+  if (stage_ == Stage::compress_1d) after_preparation();
+  else if (stage_ == Stage::consolidate) enter_stage(Stage::load);
+  else stage_ = Stage::done;
+}
+
+void Simulation::advance_one() {
+  const bool measure =
+      step_ % cfg_.sample_interval == 0 || (cfg_.vtk_interval > 0 && step_ % cfg_.vtk_interval == 0);
+  single_step(measure);
+  if (measure) {
+    update_time_step();
+    if (stage_finished()) next_stage();
+  }
+}
+
+void Simulation::advance(std::int64_t n) {
+  for (std::int64_t k = 0; k < n && stage_ != Stage::done; ++k) advance_one();
+}
+
+// ---- hydrate formation ----
+
+std::size_t Simulation::form_hydrate() {
+  const double rmax = *std::max_element(r_.begin(), r_.end());
+  rebuild_neighbours(2 * cfg_.critical_slenderness * rmax);  // every candidate pair up to lambda = 1
+  std::vector<thmc::ParticlePair<double>> pairs;
+  pairs.reserve(contacts_.size());
+  auto gap = [&](const Contact& c) { return thmc::norm(x_[c.j] - x_[c.i]) - r_[c.i] - r_[c.j]; };
+  for (const Contact& c : contacts_) pairs.push_back({r_[c.i], r_[c.j], gap(c)});
+  const double void_volume = box_volume() - solid_volume_;
+  thmc::RadiusMultiplierResult<double> lam{};
+  try {
+    lam = thmc::solve_radius_multiplier(pairs, void_volume, cfg_.saturation, cfg_.critical_slenderness, 1e-4, 200);
+  } catch (const thmc::invalid_argument& e) {
+    throw config_error("config: key 'hydrate.saturation' = " + value_of(cfg_, "hydrate.saturation") +
+                       " is impossible for this sample: " + e.what());
+  }
+  lambda_ = lam.lambda;
+  saturation_ = lam.achieved_saturation;
+  thmc::HydrateOptions<double> options{};
+  options.normalisation = normalisation(cfg_.normalisation);
+  hydrate_ = thmc::hydrate_properties(thmc::Environment<double>{cfg_.temperature, cfg_.pore_pressure, cfg_.salinity},
+                                      options);
+  const thmc::BondParameters<double> bond{lambda_, cfg_.critical_slenderness, cfg_.slenderness_floor};
+  for (Contact& c : contacts_) {
+    const double g = gap(c);
+    if (!thmc::forms_bond(r_[c.i], r_[c.j], g, lambda_, cfg_.critical_slenderness)) continue;
+    c.state = Model::create_bond(c.state, thmc::bond_properties(r_[c.i], r_[c.j], g, bond, hydrate_),
+                                 hydrate_.youngs_modulus);
+    c.bond = std::int32_t(bonds_.size());
+    c.active = 1;
+    bonds_.push_back(Bond{c.i, c.j, Fate::intact, thmc::FailureTerm::normal, -1, 0.0});
+  }
+  update_time_step();
+  return bonds_.size();
+}
+
+// ---- measured quantities ----
+
+double Simulation::box_volume() const {
+  return (axes_[0].hi - axes_[0].lo) * (axes_[1].hi - axes_[1].lo) * (axes_[2].hi - axes_[2].lo);
+}
+double Simulation::void_ratio() const { return (box_volume() - solid_volume_) / solid_volume_; }
+double Simulation::mean_stress() const { return (wall_stress(0) + wall_stress(1) + wall_stress(2)) / 3; }
+double Simulation::deviator_stress() const {
+  return von_mises(wall_stress(0), wall_stress(1), wall_stress(2), 0, 0, 0);
+}
+
+void Simulation::record_row() {
+  Row r{};
+  r.step = double(step_);
+  r.time = time_;
+  r.stage = double(int(stage_));
+  r.e = void_ratio();
+  r.sx = wall_stress(0);
+  r.sy = wall_stress(1);
+  r.sz = wall_stress(2);
+  r.p = (r.sx + r.sy + r.sz) / 3;
+  r.q = deviator_stress();
+  const double h = axes_[2].hi - axes_[2].lo, vol = box_volume();
+  r.eps_a = ref_height_ > 0 ? (ref_height_ - h) / ref_height_ : 0;
+  r.eps_v = ref_volume_ > 0 ? (ref_volume_ - vol) / ref_volume_ : 0;
+  const double nb = double(bonds_.size());
+  r.breakage_tension = nb > 0 ? double(broken_tension_) / nb : 0;
+  r.breakage_compression = nb > 0 ? double(broken_compression_) / nb : 0;
+  r.breakage = r.breakage_tension + r.breakage_compression;
+  r.breakage_compressed = nb > 0 ? double(broken_compressed_) / nb : 0;
+  r.zm = mechanical_coordination(contact_count_, measure_.contacts);
+  r.zm_bonded = mechanical_coordination(bond_count_, measure_.bonded);
+  r.contacts = double(measure_.contacts);
+  r.intact_bonds = double(measure_.bonded);
+  const double* b = measure_.bond_stress;
+  const double* g = measure_.grain_stress;
+  r.sb_xx = b[0] / vol, r.sb_yy = b[1] / vol, r.sb_zz = b[2] / vol;
+  r.sg_xx = g[0] / vol, r.sg_yy = g[1] / vol, r.sg_zz = g[2] / vol;
+  r.p_bond = (b[0] + b[1] + b[2]) / (3 * vol);
+  r.p_grain = (g[0] + g[1] + g[2]) / (3 * vol);
+  r.q_bond = von_mises(b[0], b[1], b[2], b[3], b[4], b[5]) / vol;
+  r.q_grain = von_mises(g[0], g[1], g[2], g[3], g[4], g[5]) / vol;
+  r.unbalanced = unbalanced_ratio();
+  r.dt = dt_;
+  rows_.push_back(r);
+}
+
+Row Simulation::current_row() const { return rows_.empty() ? Row{} : rows_.back(); }
+
+double Simulation::progress() const {
+  const Row r = current_row();
+  switch (stage_) {
+    case Stage::compress_1d: return 0;
+    case Stage::consolidate: return 0.1 * std::clamp(std::log(r.p / cfg_.prepare_stress) /
+                                                      std::log(cfg_.confining_stress / cfg_.prepare_stress), 0.0, 1.0);
+    case Stage::load: {
+      const double by_strain = std::clamp(r.eps_a / cfg_.final_strain, 0.0, 1.0);
+      const double by_stress = std::clamp(std::log(std::max(r.p, cfg_.prepare_stress) / cfg_.prepare_stress) /
+                                          std::log(cfg_.final_stress / cfg_.prepare_stress), 0.0, 1.0);
+      if (cfg_.test == "ic") return by_stress;
+      if (cfg_.test == "ctc") return 0.1 + 0.9 * by_strain;
+      return std::max(by_strain, by_stress);
+    }
+    case Stage::done: return 1;
+  }
+  return 0;
+}
+
+// ---- checkpoint ----
+
+template <class Archive>
+void Simulation::serialise(Archive& a) {
+  a(params_);
+  a(x_), a(v_), a(w_), a(f_), a(t_), a(x_ref_), a(r_), a(stress_share_);
+  a(contacts_), a(bonds_), a(axes_), a(stage_);
+  a(step_), a(rebuilds_), a(broken_tension_), a(broken_compression_), a(broken_compressed_);
+  a(time_), a(dt_), a(max_disp2_), a(lambda_), a(saturation_), a(hydrate_);
+  a(ramp_from_), a(ramp_to_), a(ramp_start_), a(ref_height_), a(ref_volume_);
+  a(stage_start_time_), a(stage_start_step_), a(measure_), a(rows_);
+  a(wall_seconds_), a(cpu_seconds_), a(load_wall_seconds_), a(load_cpu_seconds_), a(load_steps_timed_);  // for the summary
+}
+
+std::string Simulation::checkpoint() const {
+  Writer w;
+  w.bytes.append(magic, sizeof magic);
+  const std::string text = to_text(cfg_);
+  w(std::uint64_t(text.size()));
+  w.bytes += text;
+  const_cast<Simulation*>(this)->serialise(w);  // serialise only reads through a Writer
+  return w.bytes;
+}
+
+void Simulation::restore(const std::string& bytes) {
+  if (bytes.size() < sizeof magic || std::memcmp(bytes.data(), magic, sizeof magic) != 0)
+    throw config_error("checkpoint: not a checkpoint of this program (bad magic)");
+  Reader rd{bytes, sizeof magic};
+  std::uint64_t n = 0;
+  rd(n);
+  if (n > bytes.size() - rd.at) throw config_error("checkpoint: truncated");
+  Config c;
+  apply_text(c, bytes.substr(rd.at, std::size_t(n)), "checkpoint config");
+  rd.at += std::size_t(n);
+  cfg_ = c;
+  serialise(rd);
+  if (rd.at != bytes.size()) throw config_error("checkpoint: trailing bytes (written by another version?)");
+  set_masses();
+}
+
+}  // namespace dem

@@ -1,0 +1,445 @@
+// Reference DEM tests: host wiring on a bonded pair, the metrics on synthetic curves, and a
+// few-hundred-particle sample (bonded vs unbonded, breakage, salinity, determinism, restart).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <unistd.h>
+
+#include "analysis.hpp"
+#include "config.hpp"
+#include "dem.hpp"
+
+namespace {
+
+using dem::Config;
+using dem::Simulation;
+using dem::Vec;
+
+// A fresh directory of this process (ctest runs the tests in parallel processes).
+std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("thmc_dem_test_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+std::string config_error_of(const Config& c) {
+  try {
+    Simulation s(c);
+  } catch (const dem::config_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------- configuration
+
+TEST(Config, UnknownKeyIsNamed) {
+  Config c;
+  try {
+    dem::apply_text(c, "sample.particles = 10\nhydrate.salinty = 3\n", "scene.cfg");
+    FAIL() << "no error";
+  } catch (const dem::config_error& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.cfg:2: unknown key 'hydrate.salinty'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Config, BadValuesAreNamed) {
+  const std::map<std::string, std::string> cases = {
+      {"sample.mean_radius=-1e-4", "key 'sample.mean_radius' = '-1e-4' m: must be > 0"},
+      {"sample.particles=1", "key 'sample.particles' = '1': must be >= 2"},
+      {"hydrate.saturation=1.5", "key 'hydrate.saturation' = '1.5': must be > 0 and <= 1"},
+      {"hydrate.normalisation=round", "key 'hydrate.normalisation' = 'round': must be one of published|exact|geometric"},
+      {"load.final_stress=abc", "key 'load.final_stress' = 'abc' Pa: not a number"},
+      {"hydrate.enabled=maybe", "key 'hydrate.enabled' = 'maybe': must be true or false"},
+  };
+  for (const auto& [assignment, message] : cases) {
+    Config c;
+    try {
+      dem::apply_assignment(c, assignment, "cli");
+      ADD_FAILURE() << assignment << ": no error";
+    } catch (const dem::config_error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Config, RoundTripsThroughText) {
+  Config c;
+  dem::apply_assignment(c, "hydrate.salinity = 6", "cli");
+  dem::apply_assignment(c, "test=csr", "cli");
+  Config d;
+  dem::apply_text(d, dem::to_text(c), "text");
+  EXPECT_EQ(dem::to_text(c), dem::to_text(d));
+  EXPECT_EQ(d.salinity, 6.0);
+  EXPECT_EQ(d.test, "csr");
+}
+
+TEST(Config, CrossKeyChecksNameTheKey) {
+  Config c;
+  c.test = "ctc";
+  c.confining_stress = 1e5;  // below the preparation stress
+  EXPECT_NE(config_error_of(c).find("key 'load.confining_stress'"), std::string::npos);
+}
+
+// ---------------------------------------------------------------- metrics on synthetic curves
+
+TEST(Analysis, StructuralYieldFindsTheSteepestPoint) {
+  // e(p) = 1 - 0.002 p - 0.15 / (1 + exp(-(p - 5)/0.4)) (p in MPa): the gradient -de/dp is largest at
+  // p = 5 MPa exactly (the logistic's steepest point; the linear part adds a constant).
+  // On ln p' the steepest point moves to the root of d/dp [p (0.002 + 0.15 s(1-s)/0.4)] = 0, found by
+  // bisection below (independent of the binning code).
+  std::vector<double> p, e, b;
+  for (double x = 0.2; x <= 40; x *= 1.002) {
+    const double s = 1 / (1 + std::exp(-(x - 5) / 0.4));
+    p.push_back(x * 1e6);
+    e.push_back(1 - 0.002 * x - 0.15 * s);
+    b.push_back(s);
+  }
+  const dem::YieldPoint macro = dem::structural_yield(p, e, -1, 2e5);
+  const dem::YieldPoint micro = dem::structural_yield(p, b, +1, 2e5);
+  ASSERT_TRUE(macro.found && micro.found);
+  // Resolution of the method: bins of 2.5 % in p', smoothing over +-10 %: 2 %.
+  EXPECT_NEAR(macro.stress / 1e6, 5.0, 0.1);
+  EXPECT_NEAR(micro.stress / 1e6, 5.0, 0.1);
+  auto log_gradient_slope = [](double x) {  // d/dx of x * (-de/dx)
+    const double h = 1e-6;
+    auto g = [](double y) {
+      const double s = 1 / (1 + std::exp(-(y - 5) / 0.4));
+      return y * (0.002 + 0.15 * s * (1 - s) / 0.4);
+    };
+    return (g(x + h) - g(x - h)) / (2 * h);
+  };
+  double lo = 5.0, hi = 7.0;  // slope > 0 at 5, < 0 at 7
+  for (int k = 0; k < 60; ++k) (log_gradient_slope(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  const dem::YieldPoint macro_log = dem::structural_yield(p, e, -1, 2e5, dem::StressAxis::log);
+  EXPECT_NEAR(macro_log.stress / 1e6, lo, 0.02 * lo);
+}
+
+TEST(Analysis, StructuralYieldIgnoresNoise) {
+  std::vector<double> p, e;
+  unsigned seed = 12345;
+  for (double x = 0.2; x <= 40; x *= 1.001) {
+    seed = seed * 1103515245u + 12345u;
+    const double noise = 2e-4 * (double(seed >> 16 & 0x7fff) / 32767.0 - 0.5);
+    p.push_back(x * 1e6);
+    e.push_back(1 - 0.002 * x - 0.15 / (1 + std::exp(-(x - 3) / 0.3)) + noise);
+  }
+  const dem::YieldPoint y = dem::structural_yield(p, e, -1, 2e5);
+  ASSERT_TRUE(y.found);
+  EXPECT_NEAR(y.stress / 1e6, 3.0, 0.1);
+}
+
+TEST(Analysis, StructuralYieldNeedsAKnee) {
+  // A curve that steepens all the way (e = 1 - 2e-4 p^2, p in MPa) or that is steepest at its start has
+  // no structural yield inside the range.
+  std::vector<double> p, steepening, flattening;
+  for (double x = 0.2; x <= 40; x *= 1.002) {
+    p.push_back(x * 1e6);
+    steepening.push_back(1 - 2e-4 * x * x);
+    flattening.push_back(1 - 0.1 * std::sqrt(x));
+  }
+  EXPECT_FALSE(dem::structural_yield(p, steepening, -1, 4e5).found);
+  EXPECT_FALSE(dem::structural_yield(p, flattening, -1, 4e5).found);
+}
+
+TEST(Analysis, ShearStrengthOfAKnownCurve) {
+  // q = 2 MPa * (1 - exp(-eps / 0.01)) up to eps = 0.05, then linear softening to 1 MPa at 0.3.
+  // Half the peak is reached at eps = 0.01 ln 2 (to within the 1e-5 sampling): E50 = 1 MPa / that.
+  std::vector<double> eps, q;
+  const double qp = 2e6 * (1 - std::exp(-5.0));
+  for (double x = 0; x <= 0.3 + 1e-12; x += 1e-5) {
+    eps.push_back(x);
+    q.push_back(x <= 0.05 ? 2e6 * (1 - std::exp(-x / 0.01)) : qp + (1e6 - qp) * (x - 0.05) / 0.25);
+  }
+  const dem::Strength s = dem::shear_strength(eps, q);
+  EXPECT_NEAR(s.peak, qp, 1.0);
+  EXPECT_NEAR(s.peak_strain, 0.05, 1e-5);
+  const double e50 = 0.5 * qp / (-0.01 * std::log(1 - 0.5 * qp / 2e6));
+  EXPECT_NEAR(s.secant_modulus / e50, 1.0, 1e-3);
+  // Residual: mean of the line over eps in [0.27, 0.3] = its value at 0.285.
+  EXPECT_NEAR(s.residual, qp + (1e6 - qp) * (0.285 - 0.05) / 0.25, 2e2);
+}
+
+// ---------------------------------------------------------------- a bonded pair, prescribed motion
+
+constexpr double pi = 3.14159265358979323846;
+
+// Two equal spheres of radius r touching (gap 0) along x, in a box they do not touch, with the
+// target S_MH that a single bond of lambda = 0.9 gives in that box (library saturation function).
+Simulation touching_pair(double r) {
+  const double void_volume = 4.2 * 2.2 * 2.2 * r * r * r - 2 * 4.0 / 3.0 * pi * r * r * r;
+  const std::vector<thmc::ParticlePair<double>> pair = {{r, r, 0.0}};
+  Config c;
+  c.particles = 2;
+  c.initial_solid_fraction = 0.01;  // the generated pair is replaced below
+  c.saturation = thmc::hydrate_saturation(pair, void_volume, 0.9, 0.05).saturation;
+  Simulation sim(c);
+  sim.set_particles({Vec{0, 0, 0}, Vec{2 * r, 0, 0}}, {r, r}, Vec{-1.1 * r, -1.1 * r, -1.1 * r},
+                    Vec{3.1 * r, 1.1 * r, 1.1 * r});
+  return sim;
+}
+
+TEST(Pair, BondedPairGivesTheKernelsForces) {
+  const double r = 1e-4;
+  Simulation sim = touching_pair(r);
+  ASSERT_EQ(sim.contacts().size(), 1u);
+  ASSERT_EQ(sim.form_hydrate(), 1u);
+  EXPECT_NEAR(sim.radius_multiplier(), 0.9, 1e-3);
+  // The bond the host made equals the library's bond_properties for the same pair and environment.
+  const auto hydrate = thmc::hydrate_properties(thmc::Environment<double>{278.0, 10e6, 0.0});
+  const thmc::BondParameters<double> bp{sim.radius_multiplier(), 0.05, 0.05};
+  const auto expected = thmc::bond_properties(r, r, 0.0, bp, hydrate);
+  const auto& made = sim.contacts()[0].state.bond;
+  EXPECT_EQ(made.normal_stiffness, expected.normal_stiffness);
+  EXPECT_EQ(made.rolling_stiffness, expected.rolling_stiffness);
+  EXPECT_EQ(made.tensile_resistance, expected.tensile_resistance);
+  EXPECT_EQ(made.compressive_resistance, expected.compressive_resistance);
+
+  // Prescribed motion: j moves at v (slight stretch plus shear) and spins; i rests.
+  const double dt = 1e-8;
+  sim.set_time_step(dt);
+  const Vec v{2e-4, 3e-4, -1e-4}, wj{0, 50, 20}, wi{10, 0, 0};
+  dem::Model::State ref = dem::Model::create_bond(dem::Model::State{}, expected, hydrate.youngs_modulus);
+  for (int k = 1; k <= 200; ++k) {
+    const Vec xj = Vec{2 * r, 0, 0} + v * (k * dt);
+    sim.set_position(1, xj);
+    sim.set_velocity(0, Vec{}, wi);
+    sim.set_velocity(1, v, wj);
+    sim.compute_forces(false);
+    const thmc::PairKinematics<double> kin{Vec{0, 0, 0}, xj, Vec{}, v, wi, wj, r, r};
+    const auto out = dem::Model::step(thmc::ContactParameters<double>{}, ref, kin, dt, 0);  // Table 3
+    ref = out.state;
+    // Host forces: the kernel's, with Newton's third law on j.
+    for (int a = 0; a < 3; ++a) {
+      const auto get = [a](const Vec& u) { return a == 0 ? u.x : (a == 1 ? u.y : u.z); };
+      ASSERT_EQ(get(sim.forces()[0]), get(out.forces.force_i)) << "step " << k;
+      ASSERT_EQ(get(sim.forces()[1]), -get(out.forces.force_i)) << "step " << k;
+      ASSERT_EQ(get(sim.torques()[0]), get(out.forces.torque_i)) << "step " << k;
+      ASSERT_EQ(get(sim.torques()[1]), get(out.forces.torque_j)) << "step " << k;
+    }
+  }
+  EXPECT_TRUE(dem::Model::bonded(sim.contacts()[0].state));
+}
+
+TEST(Pair, StretchedBondPullsWithItsStiffnessAndBreaksInTension) {
+  const double r = 1e-4;
+  Simulation sim = touching_pair(r);
+  ASSERT_EQ(sim.form_hydrate(), 1u);
+  // Independent expectations from the library's stiffness and strength functions.
+  const double lambda = sim.radius_multiplier();
+  const auto hydrate = thmc::hydrate_properties(thmc::Environment<double>{278.0, 10e6, 0.0});
+  const double kn = thmc::bond_stiffness(hydrate.youngs_modulus, 0.32, r, r, 0.0, lambda, 0.05).normal;
+  const double rb = lambda * r;
+  const double tensile_resistance = hydrate.tensile_strength * pi * rb * rb;  // eq. 6a
+  const double dt = 1e-8, speed = 1e-3;  // pure stretch along the bond axis
+  sim.set_time_step(dt);
+  const int predicted = int(std::ceil(tensile_resistance / (kn * speed * dt)));
+  int broke_at = -1;
+  for (int k = 1; k <= predicted + 5 && broke_at < 0; ++k) {
+    sim.set_position(1, Vec{2 * r + speed * dt * k, 0, 0});
+    sim.set_velocity(1, Vec{speed, 0, 0}, Vec{});
+    sim.compute_forces(false);
+    if (!dem::Model::bonded(sim.contacts()[0].state)) {
+      broke_at = k;
+      break;
+    }
+    // Tension pulls i towards j: F = K_nb * stretch.
+    EXPECT_NEAR(sim.forces()[0].x / (kn * speed * dt * k), 1.0, 1e-12) << "step " << k;
+    EXPECT_EQ(sim.forces()[0].y, 0.0);
+  }
+  EXPECT_NEAR(broke_at, predicted, 1);
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::tension);
+  EXPECT_LT(sim.bonds()[0].normal_force, 0.0);
+  EXPECT_EQ(sim.forces()[0].x, 0.0);  // no debris: the separated pair carries nothing
+}
+
+// ---------------------------------------------------------------- a few-hundred-particle sample
+
+class Sample : public ::testing::Test {
+ protected:
+  // Fast settings: 300 spheres, quicker compaction and loading than the scenes (same physics).
+  static Config base() {
+    Config c;
+    c.particles = 300;
+    c.prepare_strain_rate = 200;
+    c.log_stress_rate = 3000;
+    c.normalisation = "geometric";
+    c.progress_interval = 0;
+    c.sample_file = sample_path();
+    return c;
+  }
+  static std::string sample_path() { return temp_dir_ + "/prepare/sample.bin"; }
+  static void SetUpTestSuite() {
+    temp_dir_ = temp_dir("sample");
+    Config c = base();
+    c.sample_file.clear();
+    c.test = "prepare";
+    c.out = temp_dir_ + "/prepare";
+    Simulation s(c);
+    s.run();
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(temp_dir_); }
+  static const Simulation& ic(double salinity, bool hydrate, double final_stress) {
+    static std::map<std::string, Simulation> cache;
+    const std::string key = std::to_string(salinity) + (hydrate ? "b" : "u") + std::to_string(final_stress);
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+      Config c = base();
+      c.salinity = salinity;
+      c.hydrate = hydrate;
+      c.final_stress = final_stress;
+      Simulation s(c);
+      s.advance(c.max_steps);
+      it = cache.emplace(key, std::move(s)).first;
+    }
+    return it->second;
+  }
+  // Row value interpolated at p' (load stage).
+  static double at_stress(const Simulation& s, double p, double dem::Row::*field) {
+    const dem::Row* prev = nullptr;
+    for (const dem::Row& r : s.rows()) {
+      if (r.stage != double(int(dem::Stage::load))) continue;
+      if (prev && prev->p < p && r.p >= p) return prev->*field + (r.*field - prev->*field) * (p - prev->p) / (r.p - prev->p);
+      prev = &r;
+    }
+    ADD_FAILURE() << "p' = " << p << " not reached";
+    return NAN;
+  }
+  static std::string temp_dir_;
+};
+std::string Sample::temp_dir_;
+
+TEST_F(Sample, IsLooseAndBondedAsThePaperSays) {
+  const Simulation& s = ic(0, true, 2e6);
+  ASSERT_EQ(s.stage(), dem::Stage::done);
+  EXPECT_GT(s.bonds().size(), s.size());                   // a few bonds per particle
+  EXPECT_NEAR(s.achieved_saturation(), 0.40, 1e-3);         // S_MH = 40 %
+  EXPECT_GT(s.radius_multiplier(), 0.75);                   // the paper's "about 0.9"
+  EXPECT_LT(s.radius_multiplier(), 1.0);
+  EXPECT_GT(at_stress(s, 2.5e5, &dem::Row::e), 0.85);       // loose, e0 about 1
+}
+
+TEST_F(Sample, BondedSampleIsStifferThanUnbonded) {
+  const Simulation& bonded = ic(0, true, 2e6);
+  const Simulation& sand = ic(0, false, 2e6);
+  // Volumetric strain from p' = 0.3 to 1.8 MPa (below the bonds' yield).
+  auto strain = [&](const Simulation& s) {
+    return at_stress(s, 1.8e6, &dem::Row::eps_v) - at_stress(s, 3e5, &dem::Row::eps_v);
+  };
+  EXPECT_LT(strain(bonded), 0.8 * strain(sand));
+  EXPECT_EQ(sand.bonds().size(), 0u);
+}
+
+TEST_F(Sample, BreakageGrowsWithMeanStress) {
+  const Simulation& s = ic(10, true, 8e6);
+  const double b1 = at_stress(s, 1e6, &dem::Row::breakage), b3 = at_stress(s, 3e6, &dem::Row::breakage),
+               b8 = s.rows().back().breakage;
+  EXPECT_LT(b1, 0.02);
+  EXPECT_GT(b3, b1 + 0.05);
+  EXPECT_GT(b8, b3 + 0.2);
+  // Bonds fail while compressed: the bond normal force was compressive for most of them.
+  EXPECT_GT(s.rows().back().breakage_compressed, 0.5 * b8);
+}
+
+TEST_F(Sample, MoreSaltBreaksMoreBondsAtTheSameStress) {
+  const Simulation& fresh = ic(0, true, 8e6);
+  const Simulation& salty = ic(10, true, 8e6);
+  for (double p : {3e6, 5e6, 7.5e6})
+    EXPECT_GT(at_stress(salty, p, &dem::Row::breakage), at_stress(fresh, p, &dem::Row::breakage) + 0.05)
+        << "p' = " << p;
+}
+
+void expect_same(const Simulation& a, const Simulation& b) {
+  ASSERT_EQ(a.step_index(), b.step_index());
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.positions().data(), b.positions().data(), a.size() * sizeof(Vec)));
+  EXPECT_EQ(0, std::memcmp(a.velocities().data(), b.velocities().data(), a.size() * sizeof(Vec)));
+  EXPECT_EQ(0, std::memcmp(a.angular_velocities().data(), b.angular_velocities().data(), a.size() * sizeof(Vec)));
+  ASSERT_EQ(a.rows().size(), b.rows().size());
+  EXPECT_EQ(0, std::memcmp(a.rows().data(), b.rows().data(), a.rows().size() * sizeof(dem::Row)));
+  ASSERT_EQ(a.contacts().size(), b.contacts().size());
+  for (std::size_t k = 0; k < a.contacts().size(); ++k) {
+    const auto &x = a.contacts()[k], &y = b.contacts()[k];
+    ASSERT_TRUE(x.i == y.i && x.j == y.j && x.bond == y.bond && x.active == y.active) << k;
+    ASSERT_EQ(x.state.bond_status, y.state.bond_status) << k;
+    ASSERT_EQ(x.state.bond_normal_force, y.state.bond_normal_force) << k;
+    ASSERT_EQ(x.state.particle_shear_force.x, y.state.particle_shear_force.x) << k;
+    ASSERT_EQ(x.state.bond_rolling_moment.y, y.state.bond_rolling_moment.y) << k;
+  }
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.time_step(), b.time_step());
+}
+
+TEST_F(Sample, RunIsDeterministic) {
+  Config c = base();
+  c.salinity = 10;
+  Simulation a(c), b(c);
+  a.advance(3000);
+  b.advance(3000);
+  expect_same(a, b);
+}
+
+TEST_F(Sample, RestartIsBitIdentical) {
+  // Through the files, as on the command line: a run stopped at a checkpoint and resumed ends
+  // exactly where the uninterrupted run ends.
+  Config c = base();
+  c.salinity = 10;
+  c.final_stress = 4e6;  // bonds break from about 2 MPa: the restart carries broken and intact bonds
+  const std::string dir = temp_dir("restart");
+  c.out = dir + "/whole";
+  Simulation whole(c);
+  whole.run();
+  ASSERT_EQ(whole.stage(), dem::Stage::done);
+  ASSERT_GT(whole.rows().back().breakage, 0.05);
+
+  c.out = dir + "/split";
+  c.checkpoint_interval = 3000;
+  const std::int64_t start = Simulation(c).step_index();  // steps count from the sample's preparation
+  c.max_steps = (start + whole.step_index()) / 2 / 3000 * 3000;  // stops at a checkpoint, mid-loading
+  Simulation first(c);
+  first.run();
+  ASSERT_EQ(first.stage(), dem::Stage::load);
+  // Stopped, not finished: a checkpoint and a partial time series, no summary.
+  EXPECT_TRUE(std::filesystem::exists(dir + "/split/checkpoint.bin"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/split/timeseries.csv.partial"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/split/timeseries.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/split/summary.json"));
+  Simulation resumed = Simulation::resume(dir + "/split/checkpoint.bin", {"numerics.max_steps=50000000"});
+  resumed.run();
+  expect_same(whole, resumed);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/split/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/split/timeseries.csv.partial"));
+  // A resumed run may change outputs only.
+  try {
+    Simulation::resume(dir + "/split/checkpoint.bin", {"hydrate.salinity=3"});
+    ADD_FAILURE() << "no error";
+  } catch (const dem::config_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'hydrate.salinity'"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(Sample, ImpossibleSaturationIsNamed) {
+  Config c = base();
+  c.saturation = 0.99;  // more hydrate than the bonds of this packing can hold at lambda = 1
+  const std::string message = config_error_of(c);
+  EXPECT_NE(message.find("key 'hydrate.saturation' = 0.99"), std::string::npos) << message;
+}
+
+TEST_F(Sample, SampleFileMustMatchTheSampleKeys) {
+  Config c = base();
+  c.particles = 400;
+  const std::string message = config_error_of(c);
+  EXPECT_NE(message.find("key 'sample.particles' = 400"), std::string::npos) << message;
+}
+
+}  // namespace
