@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages) and runs every test: the C++ suite in a -Werror Release build and in a
-# Debug build under AddressSanitizer + UndefinedBehaviorSanitizer, then the Python tests.
+# Debug build under AddressSanitizer + UndefinedBehaviorSanitizer (library and reference DEM), the
+# LAMMPS adapter's tests, then the Python tests.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -21,7 +22,7 @@ fi
 
 echo "== C++: Debug, AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DTHMC_SANITIZE=ON -DTHMC_WERROR=ON \
-      -DTHMC_BUILD_BENCHMARKS=OFF -DTHMC_BUILD_EXAMPLES=OFF
+      -DTHMC_BUILD_BENCHMARKS=OFF
 cmake --build build/asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan --output-on-failure -j"$jobs"
