@@ -3,9 +3,10 @@
 //
 //   using Model = thmc::ContactModel<double, thmc::feature::full>;
 //   Model::State s{};                                  // a new, unbonded contact
-//   s = Model::create_bond(s, bond_properties);        // at hydrate formation
+//   s = Model::create_bond(s, bond_properties, E_b);   // at hydrate formation
 //   auto r = Model::step(params, s, kinematics, dt, step_index);   // every step: pure
 //   s = r.state;  apply r.forces
+//   // or, in place on a host's state array (same result): forces = Model::update(params, s, ...)
 //
 // The per-contact State is a trivially copyable aggregate of plain numbers: a host keeps it in a
 // flat array and writes it to restart files as bytes. Switched-off features are absent from it.
