@@ -191,8 +191,9 @@ struct ContactModel {
     if constexpr (has_bond) {
       if (old.bond_status == BondStatus::intact) {
         const BondProperties<Real>& b = old.bond;
-        const Real twist_factor = Real(1) / (Real(1) + params.bond_poisson_ratio);  // K_tb / K_rb
-        const Real shear_factor = Real(0.5) * twist_factor;                           // K_sb / K_nb
+        // K_tb / K_rb and K_sb / K_nb (Table 2): one division, 0.5 x is exact.
+        const Real twist_factor = unchecked::bond_twisting_stiffness(Real(1), params.bond_poisson_ratio);
+        const Real shear_factor = Real(0.5) * twist_factor;
         s.bond_normal_force = old.bond_normal_force + b.normal_stiffness * f.approach_rate * dt;
         s.bond_shear_force = rotate_history(rot, old.bond_shear_force) -
                              f.tangential_velocity * (b.normal_stiffness * shear_factor * dt);
@@ -289,9 +290,9 @@ struct ContactModel {
       if (s.bond_status == BondStatus::intact) {
         const Real nu = params.bond_poisson_ratio;
         k.normal += s.bond.normal_stiffness;
-        k.shear += s.bond.normal_stiffness / (Real(2) * (Real(1) + nu));
+        k.shear += unchecked::bond_shear_stiffness(s.bond.normal_stiffness, nu);
         if constexpr (has_rolling) k.rolling += s.bond.rolling_stiffness;
-        if constexpr (has_twisting) k.twisting += s.bond.rolling_stiffness / (Real(1) + nu);
+        if constexpr (has_twisting) k.twisting += unchecked::bond_twisting_stiffness(s.bond.rolling_stiffness, nu);
       }
     }
     (void)s;
