@@ -8,5 +8,6 @@
 #include "thmc/bond/geometry.hpp"
 #include "thmc/bond/saturation.hpp"
 #include "thmc/bond/envelope.hpp"
-#include "thmc/bond/law.hpp"
+#include "thmc/law.hpp"
+#include "thmc/host.hpp"
 #include "thmc/contact/timestep.hpp"

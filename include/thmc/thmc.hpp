@@ -8,5 +8,7 @@
 #include "thmc/hydrate.hpp"
 #include "thmc/contact/kinematics.hpp"
 #include "thmc/contact/particle.hpp"
+#include "thmc/contact/hertz_mindlin.hpp"
+#include "thmc/describe.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/bond.hpp"

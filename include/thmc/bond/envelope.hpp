@@ -1,4 +1,4 @@
-// thmc: the bond failure envelope (paper eqs. 5-9, PHYSICS.md section 5).
+// thmc: the bond failure envelope (paper eqs. 5-9, docs/physics.md section 5).
 //
 // Normal bond force F_n positive in compression. With the tensile and compressive resistances
 // R_nt, R_nc (eq. 6) the envelope size of eqs. 7-9 is

@@ -1,5 +1,5 @@
 // thmc: geometry of one cementation bond, its hydrate volume and the bond-creation rule
-// (paper eqs. 10-13, PHYSICS.md section 3).
+// (paper eqs. 10-13, docs/physics.md section 3).
 //
 // A pair: radii r1, r2 (m), surface gap g = d - r1 - r2 (m, < 0 when the particles overlap),
 // radius multiplier lambda in (0, 1]. The bond is the cylinder of radius R_b = lambda min(r1, r2)
@@ -33,7 +33,7 @@ struct BondGeometry {
 
 namespace unchecked {
 
-/// R_b = lambda min(r1, r2), the bond cylinder radius (m) (section 2.3, PHYSICS.md section 3).
+/// R_b = lambda min(r1, r2), the bond cylinder radius (m) (section 2.3, docs/physics.md section 3).
 template <class Real>
 THMC_HD inline Real bond_radius(Real r1, Real r2, Real lambda) noexcept {
   return lambda * (r1 < r2 ? r1 : r2);
@@ -64,20 +64,20 @@ THMC_HD inline Real lens_cap_height(Real r_own, Real r_other, Real gap) noexcept
 
 /// D_b = 4 r1 r2 / (r1 + r2) (m): the particle diameter that the equal-sphere stiffness formulas use
 /// for unequal radii (twice the harmonic common radius R; 2 r for equal spheres; D_b >= 2 min(r1, r2),
-/// so n >= 1 / lambda). PHYSICS.md section 4: within +4% (K_n) / +8% (K_r) of the exact integrals up
+/// so n >= 1 / lambda). docs/physics.md section 4: within +4% (K_n) / +8% (K_r) of the exact integrals up
 /// to r2/r1 = 5, where D_b = 2 min(r) would be -31% / -39%.
 template <class Real>
 THMC_HD inline Real equivalent_diameter(Real r1, Real r2) noexcept {
   return Real(4) * r1 * r2 / (r1 + r2);
 }
 
-/// m = g / w_MH, the bond slenderness (-) (PHYSICS.md section 3).
+/// m = g / w_MH, the bond slenderness (-) (docs/physics.md section 3).
 template <class Real>
 THMC_HD inline Real slenderness(Real gap, Real bond_width) noexcept {
   return gap / bond_width;
 }
 
-/// n = D_b / w_MH (-) (PHYSICS.md section 3).
+/// n = D_b / w_MH (-) (docs/physics.md section 3).
 template <class Real>
 THMC_HD inline Real diameter_ratio(Real equivalent_diameter, Real bond_width) noexcept {
   return equivalent_diameter / bond_width;
@@ -132,7 +132,7 @@ THMC_HD inline Real hydrate_volume(Real r1, Real r2, Real gap, Real lambda) noex
   return pi * du * (base + du / Real(3) * shape);
 }
 
-/// Bond creation at hydrate formation (PHYSICS.md section 3; the paper leaves it undefined):
+/// Bond creation at hydrate formation (docs/physics.md section 3; the paper leaves it undefined):
 /// a bond forms when g <= m_cri w_MH (m_cri, critical slenderness, -). Overlapping pairs always
 /// bond, also when the overlap lens is wider than the bond cylinder: such a bond holds no hydrate
 /// volume (hydrate_volume = 0) but is a bond like any other.

@@ -6,6 +6,7 @@
 #include "thmc/bond/geometry.hpp"
 #include "thmc/bond/stiffness.hpp"
 #include "thmc/config.hpp"
+#include "thmc/describe.hpp"
 #include "thmc/error.hpp"
 #include "thmc/hydrate/properties.hpp"
 
@@ -30,10 +31,24 @@ struct BondParameters {
 };
 
 template <class Real>
+struct ParameterTable<BondParameters<Real>> {
+  static constexpr const char* prefix = "bond.";
+  static constexpr auto table() {
+    using P = BondParameters<Real>;
+    return std::array<ParameterInfo<P, Real>, 3>{{
+        {"radius_multiplier", &P::radius_multiplier, "", {Real(0), Real(1), true, false},
+         "lambda: R_b = lambda min(r1, r2); solved from S_MH (eq. 14)"},
+        {"critical_slenderness", &P::critical_slenderness, "", non_negative<Real>(),
+         "m_cri: a bond forms where g <= m_cri w_MH"},
+        {"slenderness_floor", &P::slenderness_floor, "", positive<Real>(),
+         "m_floor: the stiffness uses max(m, m_floor)"},
+    }};
+  }
+};
+
+template <class Real>
 void validate(const BondParameters<Real>& p) {
-  detail::require_in_range("bond.radius_multiplier", p.radius_multiplier, Real(0), Real(1), "", true);
-  detail::require_non_negative("bond.critical_slenderness", p.critical_slenderness, "");
-  detail::require_positive("bond.slenderness_floor", p.slenderness_floor, "");
+  validate_table(p);
 }
 
 namespace unchecked {

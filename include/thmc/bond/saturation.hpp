@@ -1,5 +1,5 @@
 // thmc: hydrate saturation of a packing and the radius multiplier that gives a target saturation
-// (paper eq. 14, PHYSICS.md section 3).
+// (paper eq. 14, docs/physics.md section 3).
 //
 // Input: candidate pairs (any forward range whose elements have members r1, r2, gap in m, e.g.
 // ParticlePair) and the void volume V_V (m^3). At radius multiplier lambda a pair is bonded when

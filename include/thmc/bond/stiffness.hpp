@@ -1,4 +1,4 @@
-// thmc: bond stiffness (paper Table 2 bottom, with the corrections of PHYSICS.md section 4).
+// thmc: bond stiffness (paper Table 2 bottom, with the corrections of docs/physics.md section 4).
 //
 // The bond is a bed of parallel springs over the bond disk rho <= R_b = lambda min(r1, r2), of height
 //   h(rho) = g + (r1 - sqrt(r1^2 - rho^2)) + (r2 - sqrt(r2^2 - rho^2)),
@@ -6,7 +6,7 @@
 //   K_sb = K_nb / (2 (1 + nu_b)),            K_tb = K_rb / (1 + nu_b).
 // The slenderness m = g / w_MH (w_MH = 2 R_b) is floored, m_eff = max(m, m_floor): for m <= 0 the
 // integrals diverge. m_floor > 0 is a parameter; its natural default is the bond-creation threshold
-// m_cri = 0.05 (PHYSICS.md section 3), so a bond created at its threshold or closer gets the
+// m_cri = 0.05 (docs/physics.md section 3), so a bond created at its threshold or closer gets the
 // stiffness of a bond of slenderness m_cri.
 //
 // How the integrals are evaluated (all exact; none is a quadrature):
@@ -18,7 +18,7 @@
 //   The logarithmic peak at t = 0 sits in the kernel 1/(g + t); with v = t/p its moments
 //   V_k = int_0^1 v^k / (g/p + v) dv are evaluated by a stable recursion (log_kernel_moments).
 // - Equal spheres: the numerators are polynomials in t and the result is the short stable form of
-//   PHYSICS.md section 4 (normal_stiffness_factor, rolling_stiffness_factor).
+//   docs/physics.md section 4 (normal_stiffness_factor, rolling_stiffness_factor).
 // - Unequal spheres, thin bonds (p <= S/4): the numerators expanded in powers of t/S (a convergent
 //   series, its only singularity at sigma = 0) against the moments V_k; terms are added until the
 //   remainder bound is below epsilon (at most 64 terms, typically 5-25).
@@ -59,7 +59,7 @@ struct GaussLegendreRule {
   Real weight[K];  ///< weights (-)
 };
 
-/// m_cri = 0.05, the natural slenderness floor (the bond-creation threshold, PHYSICS.md section 3).
+/// m_cri = 0.05, the natural slenderness floor (the bond-creation threshold, docs/physics.md section 3).
 template <class Real>
 THMC_HD constexpr Real default_slenderness_floor() noexcept {
   return Real(0.05);
@@ -288,7 +288,7 @@ using GaussLegendreWork = typename std::conditional<(sizeof(Real) > sizeof(doubl
 
 namespace unchecked {
 
-/// K_nb / (E_b w_MH) for equal spheres (Table 2, corrected prefactor pi E_b D_b / 2; PHYSICS.md
+/// K_nb / (E_b w_MH) for equal spheres (Table 2, corrected prefactor pi E_b D_b / 2; docs/physics.md
 /// section 4), stable form: q = 1/(n + sqrt((n-1)(n+1))), x = q/m,
 /// (pi/2)(n J0 - m J1) = (pi/2)(n V0 - q V1), m^k J_k = q^k V_k, V_k the moments at ghat = m/q.
 /// n = D_b / w_MH >= 1, m = g / w_MH > 0.
@@ -301,7 +301,7 @@ THMC_HD inline Real normal_stiffness_factor(Real n, Real m) noexcept {
   return detail::stiffness_pi<Real>() / Real(2) * (n * V[0] - q * V[1]);
 }
 
-/// K_rb / (E_b w_MH^3) for equal spheres (Table 2, corrected prefactor pi E_b D_b^3 / 16; PHYSICS.md
+/// K_rb / (E_b w_MH^3) for equal spheres (Table 2, corrected prefactor pi E_b D_b^3 / 16; docs/physics.md
 /// section 4), stable form (pi/16)(2 m n^2 J1 - 3 m^2 n J2 + m^3 J3) = (pi/16) q (2 n^2 V1 - 3 n q V2 + q^2 V3).
 template <class Real>
 THMC_HD inline Real rolling_stiffness_factor(Real n, Real m) noexcept {
@@ -336,19 +336,19 @@ THMC_HD inline Real rolling_stiffness_factor_paper_form(Real n, Real m) noexcept
   return detail::stiffness_pi<Real>() * n3 / Real(16) * bracket;
 }
 
-/// K_sb = K_nb / (2 (1 + nu_b)) (N/m), Table 2 (PHYSICS.md section 4).
+/// K_sb = K_nb / (2 (1 + nu_b)) (N/m), Table 2 (docs/physics.md section 4).
 template <class Real>
 THMC_HD inline Real bond_shear_stiffness(Real normal_stiffness, Real nu_b) noexcept {
   return normal_stiffness / (Real(2) * (Real(1) + nu_b));
 }
 
-/// K_tb = K_rb / (1 + nu_b) (N m/rad), Table 2 (PHYSICS.md section 4).
+/// K_tb = K_rb / (1 + nu_b) (N m/rad), Table 2 (docs/physics.md section 4).
 template <class Real>
 THMC_HD inline Real bond_twisting_stiffness(Real rolling_stiffness, Real nu_b) noexcept {
   return rolling_stiffness / (Real(1) + nu_b);
 }
 
-/// The four bond stiffnesses (Table 2 bottom, PHYSICS.md section 4) from the exact integrals.
+/// The four bond stiffnesses (Table 2 bottom, docs/physics.md section 4) from the exact integrals.
 /// E_b (Pa), nu_b (-), radii r1, r2 (m), surface gap (m, any sign), lambda in (0, 1], m_floor > 0 (-).
 template <class Real>
 THMC_HD inline BondStiffness<Real> bond_stiffness(Real E_b, Real nu_b, Real r1, Real r2, Real gap, Real lambda,

@@ -1,7 +1,7 @@
 // thmc: methane-hydrate phase equilibrium P_eq(T, w) and its inverse T_eq(P, w).
 //
-// The curve is a policy type: PaperCurve (the paper's bilinear fit, eqs. 15, 18-20, PHYSICS.md 6) is the
-// default; MoridisCurve (Moridis 2003, pure water, PHYSICS.md 10) is an independent anchor.
+// The curve is a policy type: PaperCurve (the paper's bilinear fit, eqs. 15, 18-20, docs/physics.md 6) is the
+// default; MoridisCurve (Moridis 2003, pure water, docs/physics.md 10) is an independent anchor.
 // A curve provides, in SI units (Pa, K; salinity w in wt% NaCl):
 //   static THMC_HD Real pressure(Real T, Real w) noexcept;     equilibrium pressure [Pa]
 //   static THMC_HD Real temperature(Real P, Real w) noexcept;  equilibrium temperature [K]
@@ -35,7 +35,7 @@ THMC_HD inline Real salinity_factor(Real salinity) noexcept {
 }  // namespace unchecked
 
 /// The paper's bilinear curve in x = T0/T, y = ln(P/P0): y = 35 (f - x) for x <= f (hydrate-liquid water),
-/// y = 7.5 (f - x) for x > f (hydrate-ice) (eqs. 15/18, branches as corrected in PHYSICS.md 6).
+/// y = 7.5 (f - x) for x > f (hydrate-ice) (eqs. 15/18, branches as corrected in docs/physics.md 6).
 struct PaperCurve {
   static constexpr double reference_pressure = 2.23e6;    ///< P0 [Pa]
   static constexpr double reference_temperature = 273.0;  ///< T0 [K]
@@ -74,7 +74,7 @@ struct PaperCurve {
   }
 };
 
-/// Moridis (2003) pure-water curve, ln(P_eq/MPa) a degree-5 polynomial in T (PHYSICS.md 10), one for
+/// Moridis (2003) pure-water curve, ln(P_eq/MPa) a degree-5 polynomial in T (docs/physics.md 10), one for
 /// T <= 271.5 K (ice side) and one for T > 275 K. Its 272-274.5 K polynomial is not given: across the gap
 /// the larger of the two is used, i.e. each given polynomial is continued to their single crossing at
 /// 273.483 K, 2.6573 MPa (the curve's quadruple point; measured 272.9 K, 2.56 MPa). This keeps P_eq

@@ -1,4 +1,4 @@
-// thmc: hydrate stability distance L(T, P, w) (eqs. 21/22, PHYSICS.md 6) on the paper's bilinear curve.
+// thmc: hydrate stability distance L(T, P, w) (eqs. 21/22, docs/physics.md 6) on the paper's bilinear curve.
 //
 // In the plane x = T0/T, y = ln(P/P0), with u = x - f(w), the stability field is y > 35 (f - x) and
 // y > 7.5 (f - x): the intersection of two half-planes, so the distance from a state point to its boundary is
@@ -6,7 +6,7 @@
 // nearer the 7.5-line (in true distance); they meet on the bisector of the kink, y = k u with
 // k = (35/|n1| - 7.5/|n2|)/(1/|n2| - 1/|n1|) = 0.0807 (|n1| = sqrt(35^2+1), |n2| = sqrt(7.5^2+1)).
 // Zone III (P <= P_eq): L = 0. The zones are the same for every normalisation; only the value differs:
-//   published: eq. 22 as printed (rounded coefficients; the paper's own; PHYSICS.md's reference table),
+//   published: eq. 22 as printed (rounded coefficients; the paper's own; docs/physics.md's reference table),
 //   exact:     eq. 21 (Zone I divided by sqrt(3.5^2 + 1), unrounded),
 //   geometric: the true Euclidean distance (Zone I divided by sqrt(35^2 + 1)).
 // Zone II divides by sqrt(7.5^2 + 1) in all three (published rounds it). Only "geometric" is continuous across

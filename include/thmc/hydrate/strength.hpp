@@ -1,4 +1,4 @@
-// thmc: hydrate strength and modulus from the stability distance L (eqs. 16, 17, 23, PHYSICS.md 7).
+// thmc: hydrate strength and modulus from the stability distance L (eqs. 16, 17, 23, docs/physics.md 7).
 //
 // The correlations are in MPa; every interface here is in Pa. Tensile strength (eq. 23): sigma_t = P - s,
 // where s solves P - s = alpha_s 69.38 MPa L(T, s, w) in (P_eq, P). Inside one zone L = A + B ln(s/P0),

@@ -1,4 +1,4 @@
-// thmc: Weibull size effect on the hydrate bond strength (eq. 24, PHYSICS.md 8).
+// thmc: Weibull size effect on the hydrate bond strength (eq. 24, docs/physics.md 8).
 //
 // sigma_2/sigma_1 = (v_1/v_2)^(1/m). The laboratory correlations hold for a 50 mm x 75 mm cylinder; a bond
 // of volume v is stronger by alpha_s = (v_ref/v)^(1/m). SizeEffect is either the paper's constant alpha_s = 30

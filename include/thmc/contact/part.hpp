@@ -1,0 +1,117 @@
+// thmc: what the parts of a contact law share (docs/physics.md sections 1 and 11).
+//
+// thmc::ContactLaw<Real, Particle, Bond> (thmc/law.hpp) builds the contact frame and the history
+// rotation once per step, lets each part advance its own slice of the state and add its forces,
+// and sums them (eqs. 1-4). `Particle` is the grain law (thmc::LinearParticle, Table 2 top;
+// thmc::HertzMindlinParticle); `Bond` is the cement (thmc::HydrateBond, Table 2 bottom) or
+// thmc::NoBond. Nothing of a part that is left out is computed or stored.
+//
+// A part provides:
+//   using State = ...;        its slice of the per-contact state (a plain aggregate, maybe empty),
+//                             with a static visit_fields(S&, V&) describing its fields;
+//   static constexpr bool has_rolling, has_twisting;
+//   static void step(const Parameters&, const State& old, State& s, const ContactStep<Real>&,
+//                    ContactSums<Real>&) noexcept;   // old may alias s: read each field before writing it
+//   static void add_stiffness(const Parameters&, const State&, Real radius_i, Real radius_j,
+//                             Real gap, ContactStiffness<Real>&) noexcept;
+// and a bond part also `static constexpr bool is_bond` and `static bool intact(const State&)`.
+// How a field changes when i and j swap is part of its description (FieldInfo::mirror), so
+// thmc::mirrored(state) serves every composition.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "thmc/config.hpp"
+#include "thmc/contact/kinematics.hpp"
+#include "thmc/contact/timestep.hpp"
+#include "thmc/describe.hpp"
+#include "thmc/error.hpp"
+#include "thmc/math/vec3.hpp"
+
+namespace thmc {
+
+/// Forces and torques of one contact. The force on j is -force_i.
+template <class Real>
+struct ContactForces {
+  Vec3<Real> force_i;       ///< total force on i (N)
+  Vec3<Real> bond_force_i;  ///< bond part of force_i (N), for the bond/grain stress split (eq. 25)
+  Vec3<Real> torque_i;      ///< total torque on i (N m)
+  Vec3<Real> torque_j;      ///< total torque on j (N m)
+};
+
+/// What the law computes once per step and hands to every part.
+template <class Real>
+struct ContactStep {
+  const ContactFrame<Real>& frame;        ///< current frame and relative motion
+  const HistoryRotation<Real>& rotation;  ///< carries tangential history from the previous frame
+  Real radius_i, radius_j;         ///< m
+  Real dt;                         ///< s since the previous call for this contact
+  std::int64_t step_index;         ///< recorded as the breakage step
+};
+
+/// Running sums of the parts' contributions, in the order the parts add them.
+template <class Real>
+struct ContactSums {
+  Vec3<Real> particle_force_i{};  ///< the particle part's force on i (N)
+  Vec3<Real> bond_force_i{};      ///< the bond part's force on i (N)
+  Vec3<Real> shear_i{};       ///< shear forces on i acting at the contact point (N): they turn both spheres
+  Vec3<Real> moment_i{};      ///< rolling and twisting moments on i (N m); j receives their opposites
+};
+
+/// Run-constant parameters of a composed law: the particle part's, and the bond's Poisson ratio
+/// (unused without a bond part). Validated once with validate().
+template <class Real, class ParticleParams>
+struct ContactParametersOf {
+  ParticleParams particle{};
+  Real bond_poisson_ratio = Real(0.32);  ///< nu_b: K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)
+};
+
+template <class Real, class ParticleParams>
+struct ParameterTable<ContactParametersOf<Real, ParticleParams>> {
+  static constexpr const char* prefix = "";
+  static constexpr auto table() {
+    using P = ContactParametersOf<Real, ParticleParams>;
+    return std::array<ParameterInfo<P, Real>, 1>{{
+        {"bond_poisson_ratio", &P::bond_poisson_ratio, "", {Real(-1), Real(0.5), true, false},
+         "nu_b, Poisson ratio of the hydrate bond (shear and twisting stiffness)"},
+    }};
+  }
+};
+
+template <class Real, class ParticleParams>
+void validate(const ContactParametersOf<Real, ParticleParams>& p) {
+  validate(p.particle);
+  validate_table(p);
+}
+
+/// The part for a contact without cement: stores and computes nothing.
+template <class Real>
+struct NoBond {
+  struct State {
+    template <class S, class V>
+    static void visit_fields(S&, V&) {}
+  };
+  struct Properties {};
+  struct Environment {};
+  static constexpr bool is_bond = false;
+  static constexpr bool has_environment_updates = false;
+  static constexpr bool has_rolling = false;
+  static constexpr bool has_twisting = false;
+  template <class Params>
+  THMC_HD static void step(const Params&, const State&, State&, const ContactStep<Real>&, ContactSums<Real>&) noexcept {}
+  template <class Params>
+  THMC_HD static void add_stiffness(const Params&, const State&, ContactStiffness<Real>&) noexcept {}
+  THMC_HD static bool intact(const State&) noexcept { return false; }
+};
+
+namespace detail {
+/// The stored frame of a contact: the normal at the last step.
+template <class Real>
+struct FrameState {
+  Vec3<Real> normal;  ///< contact normal at the last step (zero before the first)
+};
+}  // namespace detail
+
+}  // namespace thmc

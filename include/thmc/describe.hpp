@@ -1,0 +1,145 @@
+// thmc: descriptors. What a host needs to know about the library's plain structs, written once:
+//
+// - fields of a per-contact state: for_each_field(state, visit) calls
+//   visit(const FieldInfo&, member&) for every stored field (name, unit, how it changes when the
+//   roles of spheres i and j are swapped). Python's dtype, restart files, i <-> j mirroring and
+//   state checks are walks over it.
+// - parameters of a parameter struct: parameter_table<Params>() lists name, member, unit, valid
+//   range and meaning. validate(), the LAMMPS pair_coeff keywords and the reference DEM's config
+//   keys are walks over it.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+#include "thmc/config.hpp"
+#include "thmc/error.hpp"
+#include "thmc/math/vec3.hpp"
+
+namespace thmc {
+
+/// How a stored field transforms when the roles of spheres i and j are swapped.
+enum class Mirror : unsigned char {
+  keep,    ///< unchanged (scalars, bond constants, twisting moments about the normal)
+  negate,  ///< negated (the normal and every vector acting on sphere i)
+};
+
+/// Description of one stored field.
+struct FieldInfo {
+  const char* name;
+  const char* unit;  ///< SI unit, "" when dimensionless or a code
+  Mirror mirror;
+  const char* meaning;
+  int codes = 0;     ///< an enum field: the number of valid codes 0 .. codes - 1
+};
+
+// ---- fields ----
+
+/// Calls visit(info, field) for every stored field of `state`, `state` const or not. Fields are
+/// leaves: Real, Vec3<Real>, std::int64_t or an enum; a nested struct's fields are visited with
+/// their names qualified ("bond.normal_stiffness"). Types with fields provide a static
+/// `visit_fields(S& s, V& visit)` template, S being the type itself or its const form.
+template <class State, class Visitor>
+void for_each_field(State& state, Visitor&& visit) {
+  std::remove_const_t<State>::visit_fields(state, visit);
+}
+
+namespace detail {
+/// `To` with the constness of `From` (for visiting a base of a const or non-const state).
+template <class From, class To>
+using same_const_t = std::conditional_t<std::is_const_v<From>, const To, To>;
+
+template <class T>
+THMC_HD inline void negate_field(T& v) noexcept {
+  if constexpr (std::is_floating_point_v<T>) v = -v;
+}
+template <class Real>
+THMC_HD inline void negate_field(Vec3<Real>& v) noexcept {
+  v = -v;
+}
+}  // namespace detail
+
+/// The state seen from the other sphere (i and j swapped): every `Mirror::negate` field negated.
+template <class State>
+State mirrored(const State& s) noexcept {
+  State t = s;
+  for_each_field(t, [](const FieldInfo& f, auto& v) {
+    if (f.mirror == Mirror::negate) detail::negate_field(v);
+  });
+  return t;
+}
+
+// ---- parameters ----
+
+/// The valid range of a parameter: lo <= v (lo < v when lo_open), v <= hi (v < hi when hi_open).
+/// hi = +infinity leaves it unbounded above.
+template <class Real>
+struct ParameterRange {
+  Real lo;
+  Real hi;
+  bool lo_open;
+  bool hi_open;
+
+  /// The requirement as the error messages say it ("must be > 0", "must be in (-1, 0.5]").
+  std::string requirement() const {
+    std::ostringstream os;
+    if (std::isinf(hi)) {
+      os << "must be " << (lo_open ? "> " : ">= ") << detail::shortest_decimal(lo);
+    } else {
+      os << "must be in " << (lo_open ? '(' : '[') << detail::shortest_decimal(lo) << ", "
+         << detail::shortest_decimal(hi) << (hi_open ? ')' : ']');
+    }
+    return os.str();
+  }
+  bool contains(Real v) const noexcept {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+};
+
+/// One entry of a parameter table.
+template <class Params, class Real>
+struct ParameterInfo {
+  const char* name;      ///< as it appears in messages, config keys and keywords
+  Real Params::*member;
+  const char* unit;      ///< SI, "" when dimensionless
+  ParameterRange<Real> range;
+  const char* meaning;
+};
+
+template <class Real>
+constexpr ParameterRange<Real> positive() { return {Real(0), Real(HUGE_VAL), true, false}; }
+template <class Real>
+constexpr ParameterRange<Real> non_negative() { return {Real(0), Real(HUGE_VAL), false, false}; }
+
+/// Parameter structs specialise this: `static constexpr auto table()` returns a std::array of
+/// ParameterInfo, and `prefix` is how messages qualify the names ("particle.").
+template <class Params>
+struct ParameterTable;
+
+/// The table of Params.
+template <class Params>
+constexpr auto parameter_table() {
+  return ParameterTable<Params>::table();
+}
+
+/// Checks one value against its entry; throws thmc::invalid_argument naming `qualified_name`.
+template <class Params, class Real>
+void check_parameter(const ParameterInfo<Params, Real>& info, Real value, const char* qualified_name) {
+  detail::require_finite(qualified_name, value, info.unit);
+  if (!info.range.contains(value)) detail::throw_invalid(qualified_name, value, info.unit, info.range.requirement());
+}
+
+/// Validates every entry of Params' table, names qualified by the table's prefix.
+template <class Params>
+void validate_table(const Params& p) {
+  for (const auto& e : parameter_table<Params>()) {
+    const std::string name = std::string(ParameterTable<Params>::prefix) + e.name;
+    check_parameter(e, p.*(e.member), name.c_str());
+  }
+}
+
+}  // namespace thmc

@@ -1,0 +1,204 @@
+// thmc: what every host of the contact law writes around it, written once (docs/physics.md
+// sections 1, 3, 5 and 11): the surface gap, bond formation, the "broke in this step" event with
+// its side and term, breakage counters by mode, the eq. 25 split of the contact stress into its
+// bond and grain parts, a frame for a sphere on a plane, and a checked step that validates
+// kinematics and state before calling the noexcept kernel.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+
+#include "thmc/bond/geometry.hpp"
+#include "thmc/bond/properties.hpp"
+#include "thmc/config.hpp"
+#include "thmc/describe.hpp"
+#include "thmc/error.hpp"
+#include "thmc/hydrate/properties.hpp"
+#include "thmc/law.hpp"
+#include "thmc/math/vec3.hpp"
+
+namespace thmc {
+
+/// Surface gap |x_j - x_i| - r_i - r_j (m), < 0 when the spheres overlap; the same expression as
+/// contact_frame, so a host's "touching" agrees with the law's to the bit (and is symmetric in i, j).
+template <class Real>
+THMC_HD inline Real surface_gap(const Vec3<Real>& position_i, const Vec3<Real>& position_j, Real radius_i,
+                                Real radius_j) noexcept {
+  return norm(position_j - position_i) - (radius_i + radius_j);
+}
+
+/// A pair that could hold a bond of the widest kind (lambda = 1): g <= m_cri 2 min(r1, r2). The
+/// candidates of the S_MH -> lambda solve (solve_radius_multiplier) before lambda is known.
+template <class Real>
+THMC_HD inline bool bond_candidate(Real r1, Real r2, Real gap, Real critical_slenderness) noexcept {
+  return unchecked::forms_bond(r1, r2, gap, Real(1), critical_slenderness);
+}
+
+/// Creates the bond of one pair at hydrate formation when forms_bond holds (eqs. 10-13):
+/// returns true and writes the bonded state; leaves `state` unchanged otherwise.
+template <class Model, class Real>
+bool form_bond(typename Model::State& state, Real r1, Real r2, Real gap, const BondParameters<Real>& bond,
+               const HydrateProperties<Real>& hydrate) {
+  static_assert(Model::has_bond, "thmc::form_bond needs a model with the bond part");
+  if (Model::bonded(state)) return false;
+  if (!forms_bond(r1, r2, gap, bond.radius_multiplier, bond.critical_slenderness)) return false;
+  state = Model::create_bond(state, bond_properties(r1, r2, gap, bond, hydrate), hydrate.youngs_modulus);
+  return true;
+}
+
+/// What happened to a bond in one step.
+template <class Real>
+struct BondEvent {
+  bool broke = false;          ///< intact before the step, broken after it
+  FailureSide side{};          ///< valid when broke
+  FailureTerm term{};          ///< valid when broke
+  Real normal_force = Real(0); ///< F_n,b (N, compression > 0) before the step: its sign tells tension from compression
+};
+
+/// The event between the state before a step and the state after it.
+template <class Model>
+THMC_HD auto bond_event(const typename Model::State& before, const typename Model::State& after) noexcept {
+  using Real = std::remove_cv_t<std::remove_reference_t<decltype(before.normal.x)>>;
+  BondEvent<Real> e;
+  if constexpr (Model::has_bond) {
+    e.broke = before.bond_status == BondStatus::intact && after.bond_status == BondStatus::broken;
+    if (e.broke) {
+      e.side = after.failure_side;
+      e.term = after.failure_term;
+      e.normal_force = before.bond_normal_force;
+    }
+  }
+  return e;
+}
+
+/// Broken bonds by envelope side and dominant term (eq. 5), and by the sign of F_n,b before failure.
+struct BreakageCounts {
+  std::int64_t by_mode[2][4] = {};  ///< [FailureSide][FailureTerm]
+  std::int64_t compressed = 0;      ///< broken while F_n,b > 0
+
+  template <class Real>
+  void add(const BondEvent<Real>& e) noexcept {
+    if (!e.broke) return;
+    ++by_mode[static_cast<int>(e.side)][static_cast<int>(e.term)];
+    compressed += e.normal_force > Real(0);
+  }
+  std::int64_t on_side(FailureSide s) const noexcept {
+    std::int64_t n = 0;
+    for (std::int64_t c : by_mode[static_cast<int>(s)]) n += c;
+    return n;
+  }
+  std::int64_t total() const noexcept { return on_side(FailureSide::tension) + on_side(FailureSide::compression); }
+  BreakageCounts& operator+=(const BreakageCounts& o) noexcept {
+    for (int s = 0; s < 2; ++s)
+      for (int t = 0; t < 4; ++t) by_mode[s][t] += o.by_mode[s][t];
+    compressed += o.compressed;
+    return *this;
+  }
+};
+
+/// Sums of f (x) l over contacts (eq. 25, N m), split into the bond part and the grain part;
+/// divide by the volume for the stress. Components xx, yy, zz, xy, xz, yz; tension negative
+/// (f is the force on j, l = x_j - x_i).
+template <class Real>
+struct StressSums {
+  Real bond[6] = {};
+  Real grain[6] = {};
+
+  /// Adds one contact: its forces and branch vector x_j - x_i (m).
+  THMC_HD void add(const ContactForces<Real>& f, const Vec3<Real>& branch) noexcept {
+    add_to(bond, -f.bond_force_i, branch);
+    add_to(grain, f.bond_force_i - f.force_i, branch);
+  }
+
+ private:
+  THMC_HD static void add_to(Real* s, const Vec3<Real>& f, const Vec3<Real>& d) noexcept {
+    s[0] += f.x * d.x;
+    s[1] += f.y * d.y;
+    s[2] += f.z * d.z;
+    s[3] += Real(0.5) * (f.x * d.y + f.y * d.x);
+    s[4] += Real(0.5) * (f.x * d.z + f.z * d.x);
+    s[5] += Real(0.5) * (f.y * d.z + f.z * d.y);
+  }
+};
+
+/// Sphere i against a plane through `point` with unit normal `plane_normal` pointing into the
+/// half-space of the sphere; the plane moves at `plane_velocity` and does not turn. Pass
+/// Model::plane_radius(radius) as radius_j to Model::step with this frame.
+template <class Real>
+THMC_HD inline ContactFrame<Real> plane_contact_frame(const Vec3<Real>& position, const Vec3<Real>& velocity,
+                                                      const Vec3<Real>& angular_velocity, Real radius,
+                                                      const Vec3<Real>& point, const Vec3<Real>& plane_normal,
+                                                      const Vec3<Real>& plane_velocity) noexcept {
+  ContactFrame<Real> f;
+  f.normal = -plane_normal;  // from the sphere towards the plane
+  f.distance = dot(position - point, plane_normal);
+  f.gap = f.distance - radius;
+  f.lever_i = radius + f.gap / 2;
+  f.lever_j = Real(0);
+  const Vec3<Real>& n = f.normal;
+  const Vec3<Real> dv = velocity - plane_velocity;
+  const Vec3<Real> v_rel = dv + cross(angular_velocity * f.lever_i, n);
+  f.approach_rate = dot(dv, n);
+  f.tangential_velocity = v_rel - n * dot(v_rel, n);
+  f.twisting_rate = dot(angular_velocity, n);
+  f.rolling_rate = angular_velocity - n * f.twisting_rate;
+  f.mean_spin = f.twisting_rate / 2;
+  return f;
+}
+
+/// Checks a state read from outside (a file, Python, another process): every real field finite,
+/// every code in range. Throws thmc::invalid_argument naming "state.<field>".
+template <class State>
+void validate_state(const State& s) {
+  for_each_field(s, [](const FieldInfo& f, const auto& v) {
+    using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
+    const std::string name = std::string("state.") + f.name;
+    if constexpr (std::is_floating_point_v<V>) {
+      detail::require_finite(name.c_str(), v, f.unit);
+    } else if constexpr (std::is_enum_v<V>) {
+      const long long code = static_cast<long long>(v);
+      if (code < 0 || code >= f.codes)
+        detail::throw_invalid(name.c_str(), code, "", "must be a code from 0 to " + std::to_string(f.codes - 1));
+    } else if constexpr (!std::is_integral_v<V>) {
+      detail::require_finite(name.c_str(), v.x, f.unit);
+      detail::require_finite(name.c_str(), v.y, f.unit);
+      detail::require_finite(name.c_str(), v.z, f.unit);
+    }
+  });
+}
+
+/// Checks kinematics: finite, radii > 0, centres distinct.
+template <class Real>
+void validate(const PairKinematics<Real>& k) {
+  const auto vec = [](const char* name, const Vec3<Real>& v) {
+    detail::require_finite(name, v.x, "");
+    detail::require_finite(name, v.y, "");
+    detail::require_finite(name, v.z, "");
+  };
+  vec("kinematics.position_i", k.position_i);
+  vec("kinematics.position_j", k.position_j);
+  vec("kinematics.velocity_i", k.velocity_i);
+  vec("kinematics.velocity_j", k.velocity_j);
+  vec("kinematics.angular_velocity_i", k.angular_velocity_i);
+  vec("kinematics.angular_velocity_j", k.angular_velocity_j);
+  detail::require_positive("kinematics.radius_i", k.radius_i, "m");
+  detail::require_positive("kinematics.radius_j", k.radius_j, "m");
+  const Real distance = norm(k.position_j - k.position_i);
+  if (!(distance > Real(0)))
+    detail::throw_invalid("centre distance |position_j - position_i|", distance, "m", "must be > 0");
+}
+
+/// Model::step with every input checked first (parameters, state, kinematics, dt >= 0 finite):
+/// for hosts that take input from outside. Kernels in a host's loop call Model::step directly.
+template <class Model, class Real>
+typename Model::StepResult checked_step(const typename Model::Parameters& params, const typename Model::State& old,
+                                        const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) {
+  validate(params);
+  validate_state(old);
+  validate(kin);
+  detail::require_non_negative("dt", dt, "s");
+  return Model::step(params, old, kin, dt, step_index);
+}
+
+}  // namespace thmc
