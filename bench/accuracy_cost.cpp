@@ -1,7 +1,9 @@
 // Error against run time for every numerical choice in thmc, each measured against a
 // high-precision reference. Prints the tables and writes them as CSV.
 //
-//   thmc_accuracy_cost [out.csv]      (default: accuracy_cost.csv in the working directory)
+//   thmc_accuracy_cost [--csv PATH]   (default: accuracy_cost.csv in the working directory)
+//
+// Google Benchmark flags (--benchmark_*) are ignored with a note; any other argument is an error.
 //
 // Times are medians of repeated timed batches (std::chrono::steady_clock) on this machine;
 // errors are maxima of |approx - reference| / |reference| over the grid named in each table.
@@ -305,14 +307,33 @@ void integration_table() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string out = argc > 1 ? argv[1] : "accuracy_cost.csv";
+  std::string out = "accuracy_cost.csv";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--csv" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (arg.rfind("--csv=", 0) == 0 && arg.size() > 6) {
+      out = arg.substr(6);
+    } else if (arg.rfind("--benchmark_", 0) == 0) {
+      std::fprintf(stderr, "%s: ignoring '%s' (not a Google Benchmark program)\n", argv[0], argv[i]);
+    } else {
+      const bool help = arg == "-h" || arg == "--help";
+      if (!help) std::fprintf(stderr, "%s: unknown or incomplete argument '%s'\n", argv[0], argv[i]);
+      std::fprintf(help ? stdout : stderr, "usage: %s [--csv PATH]   (default: accuracy_cost.csv)\n", argv[0]);
+      return help ? 0 : 2;
+    }
+  }
+  std::ofstream csv(out);  // opened first: a bad path fails before the tables run
+  if (!csv) {
+    std::fprintf(stderr, "%s: cannot write '%s'\n", argv[0], out.c_str());
+    return 1;
+  }
   std::printf("# thmc: accuracy against cost of each numerical choice\n");
   stability_table();
   tensile_table();
   stiffness_table();
   radius_multiplier_table();
   integration_table();
-  std::ofstream csv(out);
   csv << "quantity,method,setting,max_rel_error,mean_iterations,ns_per_call\n";
   for (const auto& r : rows)
     csv << r.quantity << ",\"" << r.method << "\"," << r.setting << ',' << r.max_rel_error << ','

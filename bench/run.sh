@@ -12,4 +12,4 @@ build/release/bench/thmc_contact_bench --benchmark_repetitions=5 --benchmark_rep
   --benchmark_out="$out/contact_bench.json" --benchmark_out_format=json
 build/release/bench/thmc_physics_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/physics_bench.json" --benchmark_out_format=json
-build/release/bench/thmc_accuracy_cost "$out/accuracy_cost.csv"
+build/release/bench/thmc_accuracy_cost --csv "$out/accuracy_cost.csv"

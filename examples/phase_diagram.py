@@ -3,7 +3,7 @@
 One panel per salinity (0, 3, 6, 10 wt% NaCl): the zones (I: nearer the hydrate-liquid-water
 branch, II: nearer the hydrate-ice branch, III: outside the field), contours of the stability
 distance L (eqs. 21/22), the paper's equilibrium curve (eqs. 15/18), the Zone I/II boundary, and
-the pure-water anchors of PHYSICS.md section 10: the Moridis (2003) curve and the experimental
+the pure-water anchors of docs/physics.md section 10: the Moridis (2003) curve and the experimental
 points. Every value comes from thmc (the C++ library); this script only draws.
 
     .venv/bin/python examples/phase_diagram.py [output.png] [--normalisation published|geometric]
@@ -23,7 +23,7 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 import thmc  # noqa: E402
 
 SALINITIES = (0.0, 3.0, 6.0, 10.0)  # wt% NaCl
-# Pure-water experimental points (T [K], P [MPa]), PHYSICS.md section 10.
+# Pure-water experimental points (T [K], P [MPa]), docs/physics.md section 10.
 EXPERIMENT = [(190.15, 0.089), (243.15, 0.983), (262.4, 1.840), (278.1, 4.249),
               (283.8, 7.579), (289.4, 14.414), (294.7, 28.866), (302.1, 74.291)]
 T_RANGE = (240.0, 305.0)  # K
@@ -41,7 +41,7 @@ def panel(ax, w, normalisation):
     colours = ListedColormap(["#cfe8cf", "#cfdff2", "#eeeeee"])  # Zone I, II, III
     ax.pcolormesh(TT, PP / MPa, zone, cmap=colours, vmin=-0.5, vmax=2.5, shading="auto", rasterized=True)
     levels = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5] if normalisation != "geometric" else [0.005, 0.01, 0.02, 0.05]
-    for z in (thmc.Zone.I, thmc.Zone.II):  # per zone: L jumps across the I/II boundary (PHYSICS.md 6)
+    for z in (thmc.Zone.I, thmc.Zone.II):  # per zone: L jumps across the I/II boundary (docs/physics.md 6)
         contours = ax.contour(TT, PP / MPa, np.where(zone == z, L, np.nan), levels=levels, colors="#2f5d8a",
                               linewidths=0.8)
         ax.clabel(contours, fmt=lambda v: f"L={v:g}", fontsize=7)

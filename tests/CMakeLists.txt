@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # independent linear algebra for reference checks
+# The tests that include Eigen (directly or through thmc/eigen.hpp); only these link it.
+set(THMC_EIGEN_TESTS thmc_contact_timestep_eigen_test thmc_math_eigen_test)
 include(GoogleTest)
 
 # One executable per test source: tests/<group>/<name>_test.cpp -> thmc_<group>_<name>_test.
@@ -10,7 +12,10 @@ foreach(source IN LISTS THMC_TEST_SOURCES)
   string(REGEX REPLACE "\\.cpp$" "" name ${rel})
   string(REPLACE "/" "_" name "thmc_${name}")
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE thmc::thmc thmc_project_options GTest::gtest_main Eigen3::Eigen)
+  target_link_libraries(${name} PRIVATE thmc::thmc thmc_project_options GTest::gtest_main)
+  if(name IN_LIST THMC_EIGEN_TESTS)
+    target_link_libraries(${name} PRIVATE Eigen3::Eigen)
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -1,15 +1,18 @@
 # The reference DEM: a small sphere DEM that uses thmc exactly as a host code does.
+find_package(nlohmann_json 3.9 REQUIRED)  # summary.json (ordered_json: keys in written order)
 add_library(thmc_dem_core STATIC
   src/config.cpp src/physics.cpp src/protocol.cpp src/analysis.cpp src/output.cpp)
 target_include_directories(thmc_dem_core PUBLIC src)
-target_link_libraries(thmc_dem_core PUBLIC thmc::thmc PRIVATE thmc_project_options)
+target_link_libraries(thmc_dem_core PUBLIC thmc::thmc PRIVATE thmc_project_options nlohmann_json::nlohmann_json)
 target_compile_features(thmc_dem_core PUBLIC cxx_std_17)
 # The DEM is built and run on the same machine: tuning for it is worth ~1.5x (AVX2/FMA in the kernel).
 option(THMC_DEM_NATIVE "Build the reference DEM with -march=native" ON)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native THMC_DEM_HAS_MARCH_NATIVE)
+# No contraction into FMA: a fused a*b+c rounds differently depending on where the compiler
+# inlines the kernel, and the host's forces must equal the library's to the bit.
 if(THMC_DEM_NATIVE AND THMC_DEM_HAS_MARCH_NATIVE)
-  target_compile_options(thmc_dem_core PUBLIC -march=native)
+  target_compile_options(thmc_dem_core PUBLIC -march=native -ffp-contract=off)
 endif()
 
 add_executable(thmc_dem src/main.cpp)
@@ -19,7 +22,8 @@ if(THMC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(thmc_dem_test tests/dem_test.cpp)
-  target_link_libraries(thmc_dem_test PRIVATE thmc_dem_core thmc_project_options GTest::gtest_main)
+  target_link_libraries(thmc_dem_test PRIVATE thmc_dem_core thmc_project_options GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
   gtest_discover_tests(thmc_dem_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS dem)
   # The command line fails fast, naming the key.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tables and plots of reference-DEM runs beside the paper (PHYSICS.md section 9).
+"""Tables and plots of reference-DEM runs beside the paper (docs/physics.md section 9).
 
     plot.py RUNS_DIR [--table-only] [--markdown]
 
@@ -87,7 +87,7 @@ def tables(runs, markdown=False):
                              off(mi, pu) if pu else "-", f"{r['breakage_end']:.2f}",
                              f"{r['breakage_compressed_end']:.2f}", f"{r['breakage_compression_end']:.2f}",
                              f"{r['void_ratio_start']:.3f}", f"{r['particles']}", f"{r['wall_time_s']:.0f}"])
-            print_table(f"IC structural yield, L normalisation '{norm}' (MPa; paper: PHYSICS.md 9)",
+            print_table(f"IC structural yield, L normalisation '{norm}' (MPa; paper: docs/physics.md 9)",
                         ["w wt%", "macro", "paper", "off", "micro", "paper", "off", "B(40MPa)",
                          "B compressed", "B compr. side", "e0", "N", "wall s"], rows, markdown)
         csr = sorted((r for r in runs if r["test"] == "csr" and r["hydrate"] and r["normalisation"] == norm),

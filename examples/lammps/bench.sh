@@ -20,7 +20,8 @@ for style in thmc gran/hooke/history; do
   for np in 1 2; do
     log="$work/log.$np.${style//\//_}"
     cmd=("$lmp" -in "$here/inputs/in.cemented_sample.lmp" -log "$log" -screen none -var n "$cells"
-         -var steps "$steps" -var every "$steps" -var style "$style" -var out "$work/out.txt")
+         -var steps "$steps" -var every "$steps" -var style "$style" -var out "$work/out.txt"
+         -var csv "$work/sample.csv")
     if [ "$np" -eq 1 ]; then "${cmd[@]}"; else mpirun -np "$np" "${cmd[@]}"; fi
     # "Pair | min | avg | max ..." (seconds, averaged over ranks) and the neighbor-pair count
     pair=$(awk '/^Pair +\|/ {print $5; exit}' "$log")

@@ -1,4 +1,4 @@
-// Tests of the bond failure envelope (eqs. 5-9, PHYSICS.md section 5).
+// Tests of the bond failure envelope (eqs. 5-9, docs/physics.md section 5).
 //
 // References: the envelope size S in its printed form (eq. 7 radicand) evaluated in long double;
 // points generated on the ellipsoid surface from its semi-axes and spherical angles; disk-area
@@ -88,7 +88,7 @@ Loads<Real> surface_point(long double s, long double bond_radius, const Directio
 // ---- eq. 6 --------------------------------------------------------------------------------------
 
 TEST(BondEnvelope, ResistancesAreStrengthTimesDiskArea) {
-  // sigma_t = 5.725 MPa, sigma_c = 483.4 MPa (PHYSICS.md section 7, w = 0), R_b = 0.9 * 0.1 mm.
+  // sigma_t = 5.725 MPa, sigma_c = 483.4 MPa (docs/physics.md section 7, w = 0), R_b = 0.9 * 0.1 mm.
   // Reference: mpmath quadrature of the disk area, int_{-Rb}^{Rb} 2 sqrt(Rb^2 - x^2) dx, times sigma.
   const auto r = thmc::bond_resistances(5.725e6, 483.4e6, 9e-5);
   EXPECT_NEAR(r.tensile, 0.145683505328592686950608930291, 2e-16 * 0.1457);

@@ -1,5 +1,5 @@
 // Bond geometry, hydrate volume (eqs. 10-13) and the creation rule, against Monte Carlo values of
-// PHYSICS.md section 3, a long-double quadrature of the bond region, analytic limits and the
+// docs/physics.md section 3, a long-double quadrature of the bond region, analytic limits and the
 // paper's printed lens formulas evaluated in long double.
 #include <thmc/bond/geometry.hpp>
 
@@ -141,7 +141,7 @@ TEST(BondGeometry, AggregateIsConsistentWithTheGeometry) {
 }
 
 TEST(HydrateVolume, MonteCarloValuesOfPhysicsMd) {
-  // (r2, R_b, g) -> V with r1 = 1 (PHYSICS.md section 3); here min(r1, r2) = 1 so lambda = R_b.
+  // (r2, R_b, g) -> V with r1 = 1 (docs/physics.md section 3); here min(r1, r2) = 1 so lambda = R_b.
   struct Case { double r2, rb, g, v; };
   const Case cases[] = {{1, 0.9, 0.09, 1.47652}, {1, 0.9, 0, 1.24750},   {1, 0.9, -0.1, 1.00848},
                         {1, 0.9, -0.5, 0.33513}, {2, 0.9, -0.3, 0.30623}, {3, 0.5, -0.05, 0.03435}};

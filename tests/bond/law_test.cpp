@@ -20,7 +20,7 @@ thmc::ContactParameters<double> defaults() { return {}; }
 TEST(ParticlePart, NormalForceIsLinearInOverlapAndNeverTensile) {
   const auto p = defaults();
   const double ri = 1e-4, rj = 2e-4, overlap = 1e-6;
-  const double R = 2 * ri * rj / (ri + rj);  // PHYSICS.md section 2
+  const double R = 2 * ri * rj / (ri + rj);  // docs/physics.md section 2
   auto k = thmc_test::pair_at(ri, rj, ri + rj - overlap, {0, 0, 1});
   const auto r = ParticleOnly::step(p, ParticleOnly::State{}, k, 1e-8, 0);
   EXPECT_NEAR(r.forces.force_i.z, -2 * 7e8 * R * overlap, 1e-12 * 2 * 7e8 * R * overlap);
@@ -183,7 +183,7 @@ TEST(Environment, RisingSalinityWeakensAndSoftensALoadedBondUntilItBreaks) {
     }
     EXPECT_GT(s.bond.tensile_resistance, load);
   }
-  // sigma_t(w) falls from 5.725 MPa (0 wt%) to 2.778 MPa (10 wt%), PHYSICS.md section 7: a load at
+  // sigma_t(w) falls from 5.725 MPa (0 wt%) to 2.778 MPa (10 wt%), docs/physics.md section 7: a load at
   // 60 % of the 0 wt% strength (3.4 MPa equivalent) is exceeded between 6 and 10 wt%.
   EXPECT_GT(broke_at, 6.0);
   EXPECT_LT(broke_at, 10.0);

@@ -1,5 +1,5 @@
 // Hydrate saturation (eq. 14) and the S_MH -> lambda solver, against the Monte Carlo volumes and the
-// lambda = 0.9 check value of PHYSICS.md section 3, independent re-evaluation of every solver answer,
+// lambda = 0.9 check value of docs/physics.md section 3, independent re-evaluation of every solver answer,
 // and counted passes over the pairs.
 #include <thmc/bond/saturation.hpp>
 
@@ -73,7 +73,7 @@ std::vector<Pair> synthetic_packing(int n, double gap_lo = -0.03, double gap_hi 
 double packing_void_volume(int n) { return n * 4.0 / 3.0 * kPi * 1e-12; }
 
 TEST(Saturation, SumsTheMonteCarloVolumesOfTheBondedPairs) {
-  // Five lambda = 0.9 Monte Carlo pairs of PHYSICS.md section 3 (r1 = 1 m, min r = 1 so lambda = R_b),
+  // Five lambda = 0.9 Monte Carlo pairs of docs/physics.md section 3 (r1 = 1 m, min r = 1 so lambda = R_b),
   // one pair too far to bond (g = 0.2 > m_cri w = 0.06 * 1.8 = 0.108) and one so deep in overlap that
   // its lens is wider than the bond (g = -1.5 < -(h1 + h2) = -1.128): it bonds with no volume.
   const std::vector<Pair> pairs = {{1, 1, 0.09}, {1, 1, 0},  {1, 1, -0.1}, {1, 1, -0.5},
@@ -102,7 +102,7 @@ TEST(Saturation, CheckValueLambda09EqualSpheresAtContact) {
   const auto s = thmc::hydrate_saturation(pairs, void_volume, 0.9, 0.05);
   EXPECT_EQ(s.bonded_pairs, pairs.size());
   const double per_bond = s.saturation / bonds_per_particle;
-  EXPECT_NEAR(per_bond, 0.149, 0.0005);  // PHYSICS.md: S_MH = 0.149 Z_b
+  EXPECT_NEAR(per_bond, 0.149, 0.0005);  // docs/physics.md: S_MH = 0.149 Z_b
   // Sharper: the Monte Carlo volume 1.24750 r^3 gives S_MH / Z_b = 1.24750 / (2 (4/3) pi) = 0.148909.
   EXPECT_NEAR(per_bond, 1.24750 / (8 * kPi / 3), 0.5e-5 / (8 * kPi / 3));
 

@@ -124,7 +124,7 @@ TEST(StiffnessMoments, MatchQuadratureOnBothSidesOfTheSwitch) {
   }
 }
 
-// ---- PHYSICS.md section 4 table (n = 1/0.9) ------------------------------------------------------
+// ---- docs/physics.md section 4 table (n = 1/0.9) ------------------------------------------------------
 
 TEST(BondStiffness, MatchesPhysicsTableForEqualSpheres) {
   struct Row {

@@ -74,7 +74,7 @@ double max_speed(double kn, double kr, double gap, double factor, int steps, dou
 
 TEST(TimeStep, StiffBondStaysBoundedAtNinetyPercentOfTheEstimate) {
   // E_b = 10 GPa, slenderness m = 1e-8, w = 1.8e-4 m: K_nb / (E w) ~ 30.5 (log growth of the
-  // PHYSICS.md section 4 table), K_rb / (E w^3) ~ 0.19.
+  // docs/physics.md section 4 table), K_rb / (E w^3) ~ 0.19.
   const double E = 1e10, w = 1.8e-4;
   const double kn = 30.5 * E * w, kr = 0.19 * E * w * w * w;
   const double gap = 1e-8 * w;

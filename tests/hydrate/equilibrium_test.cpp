@@ -1,4 +1,4 @@
-// Phase equilibrium: PHYSICS.md 6 and 10 reference values, inverse round trips, the Moridis anchor and
+// Phase equilibrium: docs/physics.md 6 and 10 reference values, inverse round trips, the Moridis anchor and
 // its experimental points, and input validation.
 #include <thmc/hydrate/equilibrium.hpp>
 
@@ -22,14 +22,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(PaperCurve, EquilibriumPressureAt278KMatchesPhysicsTable) {
-  // PHYSICS.md 6: 4.185, 4.668, 5.426, 7.072 MPa at 0, 3, 6, 10 wt% (printed to 1e-3 MPa).
+  // docs/physics.md 6: 4.185, 4.668, 5.426, 7.072 MPa at 0, 3, 6, 10 wt% (printed to 1e-3 MPa).
   const double w[] = {0, 3, 6, 10}, expected[] = {4.185, 4.668, 5.426, 7.072};
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(thmc::equilibrium_pressure(278.0, w[i]) / MPa, expected[i], 5e-4) << "w = " << w[i];
 }
 
 TEST(PaperCurve, KinkTemperaturesMatchPhysicsTable) {
-  // PHYSICS.md 6: T0(w) = 273.00, 272.15, 270.99, 268.97 K.
+  // docs/physics.md 6: T0(w) = 273.00, 272.15, 270.99, 268.97 K.
   const double w[] = {0, 3, 6, 10}, expected[] = {273.00, 272.15, 270.99, 268.97};
   for (int i = 0; i < 4; ++i) {
     const double Tk = thmc::kink_temperature(w[i]);
@@ -40,7 +40,7 @@ TEST(PaperCurve, KinkTemperaturesMatchPhysicsTable) {
 }
 
 TEST(PaperCurve, SalinitySuppressionAt10MPaMatchesPhysicsTable) {
-  // PHYSICS.md 10: the paper's curve lowers T_eq at 10 MPa by 0.93 / 2.19 / 4.40 K at 3 / 6 / 10 wt%.
+  // docs/physics.md 10: the paper's curve lowers T_eq at 10 MPa by 0.93 / 2.19 / 4.40 K at 3 / 6 / 10 wt%.
   const double pure = thmc::equilibrium_temperature(10 * MPa, 0.0);
   const double w[] = {3, 6, 10}, expected[] = {0.93, 2.19, 4.40};
   for (int i = 0; i < 3; ++i)
@@ -61,7 +61,7 @@ TEST(PaperCurve, EquilibriumTemperatureInvertsPressure) {
   }
 }
 
-// PHYSICS.md 10: pure-water experimental points (T K, P MPa).
+// docs/physics.md 10: pure-water experimental points (T K, P MPa).
 struct Point {
   double T, P;
 };
@@ -69,7 +69,7 @@ constexpr Point kExperiment[] = {{190.15, 0.089}, {243.15, 0.983}, {262.4, 1.840
                                  {283.8, 7.579},  {289.4, 14.414}, {294.7, 28.866}, {302.1, 74.291}};
 
 TEST(PaperCurve, WithinThirteenPercentOfExperiment) {
-  // PHYSICS.md 10: "the paper's bilinear curve is within about +-13%".
+  // docs/physics.md 10: "the paper's bilinear curve is within about +-13%".
   for (const Point& p : kExperiment)
     EXPECT_NEAR(thmc::equilibrium_pressure(p.T, 0.0) / MPa / p.P, 1.0, 0.13) << "T = " << p.T;
 }
@@ -84,7 +84,7 @@ TEST(MoridisCurve, WithinSixPercentOfExperiment) {
     EXPECT_NEAR(thmc::equilibrium_pressure<MoridisCurve>(p.T, 0.0) / MPa / p.P, 1.0, 0.06) << "T = " << p.T;
 }
 
-// The published form, sum a_i T^i with the coefficients of PHYSICS.md 10, in long double: checks the
+// The published form, sum a_i T^i with the coefficients of docs/physics.md 10, in long double: checks the
 // re-expanded polynomials of the library.
 long double moridis_published(long double T) {
   static const long double liquid[] = {-1.94138504464560e5L, 3.31018213397926e3L, -2.25540264493806e1L,

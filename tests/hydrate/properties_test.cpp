@@ -1,4 +1,4 @@
-// Bond properties from the environment: PHYSICS.md 7 rows through the one call, outside the field, size
+// Bond properties from the environment: docs/physics.md 7 rows through the one call, outside the field, size
 // effect per bond, invariants over a wide grid, validation.
 #include <thmc/hydrate.hpp>
 
@@ -31,7 +31,7 @@ static_assert(std::is_trivially_copyable_v<HydrateOptions<double>>);
 static_assert(std::is_aggregate_v<HydrateOptions<long double>>);
 
 TEST(HydrateProperties, MatchPhysicsTableAt278K10MPa) {
-  // PHYSICS.md 7, alpha_s = 30: E50, sigma_c, sigma_t (MPa) for eq. 22 as printed and for geometric L.
+  // docs/physics.md 7, alpha_s = 30: E50, sigma_c, sigma_t (MPa) for eq. 22 as printed and for geometric L.
   const double w[] = {0, 3, 6, 10};
   const double E[] = {356.9, 330.5, 294.1, 229.8}, sc[] = {483.4, 421.6, 336.2, 185.6},
                st[] = {5.725, 5.233, 4.459, 2.778};

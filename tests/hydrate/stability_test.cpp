@@ -1,4 +1,4 @@
-// Stability distance L: PHYSICS.md 6/7 reference values, eq. 22 = eq. 21 rounded, zones = bisector of the
+// Stability distance L: docs/physics.md 6/7 reference values, eq. 22 = eq. 21 rounded, zones = bisector of the
 // kink, geometric L = brute-force distance to the boundary, continuity, validation.
 #include <thmc/hydrate/stability.hpp>
 
@@ -27,7 +27,7 @@ double pressure_of(double y) { return kP0 * std::exp(y); }
 double f_of(double w) { return 1 + 0.00253 * (w / 3) + 0.00059 * (w / 3) * (w / 3); }
 
 TEST(Stability, PublishedAndGeometricMatchPhysicsTable) {
-  // PHYSICS.md 7 at T = 278 K, P = 10 MPa: L (eq. 22 as printed) and the geometric L.
+  // docs/physics.md 7 at T = 278 K, P = 10 MPa: L (eq. 22 as printed) and the geometric L.
   const double w[] = {0, 3, 6, 10};
   const double published[] = {0.23223, 0.20255, 0.16153, 0.08919};
   const double geometric[] = {0.024878, 0.021759, 0.017461, 0.009895};

@@ -1,4 +1,4 @@
-// Strength and modulus (eqs. 16, 17, 23): PHYSICS.md 7 reference rows, Wright omega against mpmath, the
+// Strength and modulus (eqs. 16, 17, 23): docs/physics.md 7 reference rows, Wright omega against mpmath, the
 // four tensile solvers against an independent long-double bisection, zone changes, validation.
 #include <thmc/hydrate/strength.hpp>
 
@@ -22,7 +22,7 @@ using thmc_test::expect_invalid;
 constexpr double MPa = 1e6;
 
 TEST(Strength, PublishedRowsMatchPhysicsTable) {
-  // PHYSICS.md 7: T = 278 K, P = 10 MPa, alpha_s = 30, eq. 22 as printed (MPa, to the printed digits).
+  // docs/physics.md 7: T = 278 K, P = 10 MPa, alpha_s = 30, eq. 22 as printed (MPa, to the printed digits).
   struct Row {
     double w, q_max, E50, sigma_c, s, sigma_t;
   };

@@ -1,4 +1,4 @@
-// Weibull size effect (eq. 24, PHYSICS.md 8): reference volume, alpha = 30 for m ~ 5.46, R^(-3/m) scaling,
+// Weibull size effect (eq. 24, docs/physics.md 8): reference volume, alpha = 30 for m ~ 5.46, R^(-3/m) scaling,
 // SizeEffect, validation.
 #include <thmc/hydrate/weibull.hpp>
 
@@ -19,18 +19,18 @@ using thmc::SizeEffectKind;
 using thmc_test::expect_invalid;
 
 constexpr double mm3 = 1e-9;  // m^3
-// Bond volumes of PHYSICS.md 3 (Monte Carlo, r1 = r2 = 1, R_b = 0.9) scaled to 0.1 mm spheres:
+// Bond volumes of docs/physics.md 3 (Monte Carlo, r1 = r2 = 1, R_b = 0.9) scaled to 0.1 mm spheres:
 // g = 0 -> 1.24750, g = 0.09 (= m_cri w_MH) -> 1.47652 (times (0.1 mm)^3).
 constexpr double kBondVolumeTouching = 1.24750e-3 * mm3, kBondVolumeGap = 1.47652e-3 * mm3;
 
 TEST(Weibull, ReferenceCylinderVolumeMatchesPhysics) {
-  // PHYSICS.md 8: 50 mm x 75 mm cylinder = 1.4726e5 mm^3.
+  // docs/physics.md 8: 50 mm x 75 mm cylinder = 1.4726e5 mm^3.
   EXPECT_NEAR(thmc::reference_cylinder_volume() / mm3, 1.4726e5, 0.00005e5);
   EXPECT_NEAR(thmc::reference_cylinder_volume<float>() / 1.47262156e-4f, 1.0f, 1e-6f);
 }
 
 TEST(Weibull, AlphaThirtyForModulusAboutFivePointFortySix) {
-  // PHYSICS.md 8: alpha = 30 for m ~= 5.46 with the lambda = 0.9 bond volumes of 0.1 mm spheres.
+  // docs/physics.md 8: alpha = 30 for m ~= 5.46 with the lambda = 0.9 bond volumes of 0.1 mm spheres.
   const double v_ref = thmc::reference_cylinder_volume();
   EXPECT_NEAR(thmc::weibull_modulus_from_ratio(30.0, v_ref, kBondVolumeTouching), 5.46, 5e-3);
   const double m_gap = thmc::weibull_modulus_from_ratio(30.0, v_ref, kBondVolumeGap);
@@ -46,7 +46,7 @@ TEST(Weibull, AlphaThirtyForModulusAboutFivePointFortySix) {
 }
 
 TEST(Weibull, PerBondAlphaScalesLikeRadiusToMinusThreeOverM) {
-  // PHYSICS.md 8: with the m that gives 30 at R = 0.1 mm, ~43 at R = 0.05 mm and ~20.5 at 0.2 mm
+  // docs/physics.md 8: with the m that gives 30 at R = 0.1 mm, ~43 at R = 0.05 mm and ~20.5 at 0.2 mm
   // (mpmath, same volumes: 43.8914 and 20.5051).
   const double v_ref = thmc::reference_cylinder_volume();
   const double m = thmc::weibull_modulus_from_ratio(30.0, v_ref, kBondVolumeTouching);

@@ -1,4 +1,4 @@
-// Reference DEM: the paper's macro- and micro-metrics from a time series (PHYSICS.md section 9).
+// Reference DEM: the paper's macro- and micro-metrics from a time series (docs/physics.md section 9).
 #pragma once
 
 #include <vector>

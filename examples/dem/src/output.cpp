@@ -6,11 +6,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis.hpp"
 #include "dem.hpp"
@@ -114,8 +117,17 @@ void Simulation::write_outputs(bool final) {
 
 namespace {
 
-// The metrics of a run (summary.json), from its time series alone.
-std::string metric_lines(const std::vector<Row>& rows, const std::string& test, double prepare_stress) {
+using Json = nlohmann::ordered_json;  // keys stay in the order written
+
+// Summary numbers carry 8 significant digits.
+double digits8(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.8g", v);
+  return std::strtod(buf, nullptr);
+}
+
+// The metrics of a run (summary.json), from its time series alone; sets (or replaces) their keys in j.
+void set_metrics(Json& j, const std::vector<Row>& rows, const std::string& test, double prepare_stress) {
   std::vector<double> p, e, b, eps, q;
   double e_start = 0, p_start = 0;
   for (const Row& r : rows) {
@@ -132,26 +144,21 @@ std::string metric_lines(const std::vector<Row>& rows, const std::string& test, 
   const bool peaked = branch + 1 < p.size() && p.back() < 0.95 * p[branch - 1];  // p' turned back
   p.resize(std::min(p.size(), branch)), e.resize(p.size()), b.resize(p.size());
   const double p_min = 2 * prepare_stress;
-  auto yield = [&](const char* name, const std::vector<double>& y, double sign, StressAxis axis) {
+  auto yield = [&](const std::vector<double>& y, double sign, StressAxis axis) {
     const YieldPoint point = compression ? structural_yield(p, y, sign, p_min, axis, peaked) : YieldPoint{};
-    std::ostringstream o;
-    o.precision(8);
-    o << "  \"" << name << "\": ";
-    if (point.found) o << "{\"stress_Pa\": " << point.stress << ", \"gradient\": " << point.gradient << "}";
-    else o << "null";
-    return o.str() + ",\n";
+    if (!point.found) return Json(nullptr);
+    return Json{{"stress_Pa", digits8(point.stress)}, {"gradient", digits8(point.gradient)}};
   };
-  std::ostringstream j;
-  j.precision(8);
-  j << "  \"void_ratio_start\": " << e_start << ",\n"
-    << "  \"mean_stress_start_Pa\": " << p_start << ",\n"
-    << yield("yield_macro", e, -1, StressAxis::linear) << yield("yield_micro", b, +1, StressAxis::linear)
-    << yield("yield_macro_log", e, -1, StressAxis::log) << yield("yield_micro_log", b, +1, StressAxis::log)
-    << "  \"peak_q_Pa\": " << s.peak << ",\n"
-    << "  \"peak_axial_strain\": " << s.peak_strain << ",\n"
-    << "  \"residual_q_Pa\": " << s.residual << ",\n"
-    << "  \"e50_Pa\": " << s.secant_modulus << ",\n";
-  return j.str();
+  j["void_ratio_start"] = digits8(e_start);
+  j["mean_stress_start_Pa"] = digits8(p_start);
+  j["yield_macro"] = yield(e, -1, StressAxis::linear);
+  j["yield_micro"] = yield(b, +1, StressAxis::linear);
+  j["yield_macro_log"] = yield(e, -1, StressAxis::log);
+  j["yield_micro_log"] = yield(b, +1, StressAxis::log);
+  j["peak_q_Pa"] = digits8(s.peak);
+  j["peak_axial_strain"] = digits8(s.peak_strain);
+  j["residual_q_Pa"] = digits8(s.residual);
+  j["e50_Pa"] = digits8(s.secant_modulus);
 }
 
 }  // namespace
@@ -161,64 +168,55 @@ void Simulation::write_summary() const {
   const double work = double(load_steps_timed_) * double(size());  // particle-steps of the loading stage
   const double rate = load_wall_seconds_ > 0 ? work / load_wall_seconds_ : 0;
   const double cpu_rate = load_cpu_seconds_ > 0 ? work / load_cpu_seconds_ : 0;
-  std::ostringstream j;
-  j.precision(8);
-  j << "{\n"
-    << "  \"status\": \"complete\",\n"
-    << "  \"test\": \"" << cfg_.test << "\",\n"
-    << "  \"salinity_wt_percent\": " << cfg_.salinity << ",\n"
-    << "  \"normalisation\": \"" << cfg_.normalisation << "\",\n"
-    << "  \"hydrate\": " << (cfg_.hydrate ? "true" : "false") << ",\n"
-    << "  \"stress_ratio\": " << cfg_.stress_ratio << ",\n"
-    << "  \"confining_stress_Pa\": " << cfg_.confining_stress << ",\n"
-    << "  \"prepare_stress_Pa\": " << cfg_.prepare_stress << ",\n"
-    << "  \"particles\": " << size() << ",\n"
-    << "  \"radius_multiplier\": " << lambda_ << ",\n"
-    << "  \"saturation\": " << saturation_ << ",\n"
-    << "  \"bonds_initial\": " << bonds_.size() << ",\n"
-    << "  \"bond_youngs_modulus_Pa\": " << hydrate_.youngs_modulus << ",\n"
-    << "  \"bond_compressive_strength_Pa\": " << hydrate_.compressive_strength << ",\n"
-    << "  \"bond_tensile_strength_Pa\": " << hydrate_.tensile_strength << ",\n"
-    << "  \"stability_distance\": " << hydrate_.stability_distance << ",\n"
-    << metric_lines(rows_, cfg_.test, cfg_.prepare_stress)
-    << "  \"void_ratio_end\": " << last.e << ",\n"
-    << "  \"mean_stress_end_Pa\": " << last.p << ",\n"
-    << "  \"axial_strain_end\": " << last.eps_a << ",\n"
-    << "  \"breakage_end\": " << last.breakage << ",\n"
-    << "  \"breakage_tension_end\": " << last.breakage_tension << ",\n"
-    << "  \"breakage_compression_end\": " << last.breakage_compression << ",\n"
-    << "  \"breakage_compressed_end\": " << last.breakage_compressed << ",\n"
-    << "  \"steps\": " << step_ << ",\n"
-    << "  \"simulated_time_s\": " << time_ << ",\n"
-    << "  \"time_step_s\": " << dt_ << ",\n"
-    << "  \"wall_time_s\": " << wall_seconds_ << ",\n"
-    << "  \"cpu_time_s\": " << cpu_seconds_ << ",\n"
-    << "  \"loading_particle_steps_per_s\": " << rate << ",\n"
-    << "  \"loading_particle_steps_per_cpu_s\": " << cpu_rate << ",\n"
-    << "  \"neighbour_rebuilds\": " << rebuilds_ << "\n"
-    << "}\n";
-  write_atomically(cfg_.out + "/summary.json", j.str());
+  Json j;
+  j["status"] = "complete";
+  j["test"] = cfg_.test;
+  j["salinity_wt_percent"] = digits8(cfg_.salinity);
+  j["normalisation"] = cfg_.normalisation;
+  j["hydrate"] = cfg_.hydrate;
+  j["stress_ratio"] = digits8(cfg_.stress_ratio);
+  j["confining_stress_Pa"] = digits8(cfg_.confining_stress);
+  j["prepare_stress_Pa"] = digits8(cfg_.prepare_stress);
+  j["particles"] = size();
+  j["radius_multiplier"] = digits8(lambda_);
+  j["saturation"] = digits8(saturation_);
+  j["bonds_initial"] = bonds_.size();
+  j["bond_youngs_modulus_Pa"] = digits8(hydrate_.youngs_modulus);
+  j["bond_compressive_strength_Pa"] = digits8(hydrate_.compressive_strength);
+  j["bond_tensile_strength_Pa"] = digits8(hydrate_.tensile_strength);
+  j["stability_distance"] = digits8(hydrate_.stability_distance);
+  set_metrics(j, rows_, cfg_.test, cfg_.prepare_stress);
+  j["void_ratio_end"] = digits8(last.e);
+  j["mean_stress_end_Pa"] = digits8(last.p);
+  j["axial_strain_end"] = digits8(last.eps_a);
+  j["breakage_end"] = digits8(last.breakage);
+  j["breakage_tension_end"] = digits8(last.breakage_tension);
+  j["breakage_compression_end"] = digits8(last.breakage_compression);
+  j["breakage_compressed_end"] = digits8(last.breakage_compressed);
+  j["steps"] = step_;
+  j["simulated_time_s"] = digits8(time_);
+  j["time_step_s"] = digits8(dt_);
+  j["wall_time_s"] = digits8(wall_seconds_);
+  j["cpu_time_s"] = digits8(cpu_seconds_);
+  j["loading_particle_steps_per_s"] = digits8(rate);
+  j["loading_particle_steps_per_cpu_s"] = digits8(cpu_rate);
+  j["neighbour_rebuilds"] = rebuilds_;
+  write_atomically(cfg_.out + "/summary.json", j.dump(2) + "\n");
 }
 
 void analyse_run(const std::string& dir) {
-  // summary.json: one "key": value per line (as written above); the metric lines are recomputed.
-  std::vector<std::pair<std::string, std::string>> entries;
-  std::istringstream in(read_file(dir + "/summary.json"));
-  for (std::string line; std::getline(in, line);) {
-    const auto q1 = line.find('"'), q2 = line.find('"', q1 + 1), colon = line.find(':', q2);
-    if (q1 == std::string::npos || q2 == std::string::npos || colon == std::string::npos) continue;
-    std::string value = line.substr(colon + 1);
-    while (!value.empty() && (value.back() == ',' || value.back() == ' ')) value.pop_back();
-    entries.emplace_back(line.substr(q1 + 1, q2 - q1 - 1), value);
+  // summary.json as written above; the metric keys are recomputed, every other key is kept.
+  const std::string summary = dir + "/summary.json";
+  Json j;
+  std::string test;
+  double prepare_stress = 2e5;
+  try {
+    j = Json::parse(read_file(summary));
+    test = j.value("test", test);
+    prepare_stress = j.value("prepare_stress_Pa", prepare_stress);
+  } catch (const Json::exception& e) {
+    throw config_error(summary + ": " + e.what());
   }
-  auto get = [&](const std::string& key, const std::string& fallback) {
-    for (const auto& e : entries)
-      if (e.first == key) return e.second;
-    return fallback;
-  };
-  std::string test = get("test", "\"\"");
-  test = test.substr(test.find('"') + 1, test.rfind('"') - test.find('"') - 1);
-  const double prepare_stress = std::stod(get("prepare_stress_Pa", "2e5"));
   // timeseries.csv: the Row fields in order, after a header line.
   std::vector<Row> rows;
   std::istringstream csv_in(read_file(dir + "/timeseries.csv"));
@@ -233,21 +231,8 @@ void analyse_run(const std::string& dir) {
     for (std::size_t k = 0; k < row_fields && std::getline(fields, f, ','); ++k) v[k] = std::stod(f);
     rows.push_back(r);
   }
-  std::istringstream fresh(metric_lines(rows, test, prepare_stress));
-  for (std::string m; std::getline(fresh, m);) {
-    const auto q1 = m.find('"'), q2 = m.find('"', q1 + 1), colon = m.find(':', q2);
-    const std::string key = m.substr(q1 + 1, q2 - q1 - 1);
-    std::string value = m.substr(colon + 1);
-    while (!value.empty() && (value.back() == ',' || value.back() == ' ')) value.pop_back();
-    bool replaced = false;
-    for (auto& e : entries)
-      if (e.first == key) e.second = value, replaced = true;
-    if (!replaced) entries.emplace_back(key, value);
-  }
-  std::string out = "{\n";
-  for (std::size_t k = 0; k < entries.size(); ++k)
-    out += "  \"" + entries[k].first + "\":" + entries[k].second + (k + 1 < entries.size() ? ",\n" : "\n");
-  write_atomically(dir + "/summary.json", out + "}\n");
+  set_metrics(j, rows, test, prepare_stress);
+  write_atomically(summary, j.dump(2) + "\n");
 }
 
 void Simulation::write_vtk() const {

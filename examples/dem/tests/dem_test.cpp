@@ -9,6 +9,8 @@
 #include <map>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include <unistd.h>
 
 #include "analysis.hpp"
@@ -425,6 +427,23 @@ TEST_F(Sample, RestartIsBitIdentical) {
   } catch (const dem::config_error& e) {
     EXPECT_NE(std::string(e.what()).find("'hydrate.salinity'"), std::string::npos) << e.what();
   }
+  // --analyse recomputes the metrics from the files: the same keys in the same order, the same values
+  // to the precision of timeseries.csv.
+  const auto written = nlohmann::ordered_json::parse(dem::read_file(dir + "/whole/summary.json"));
+  dem::analyse_run(dir + "/whole");
+  const auto analysed = nlohmann::ordered_json::parse(dem::read_file(dir + "/whole/summary.json"));
+  ASSERT_EQ(written.size(), analysed.size());
+  for (auto a = written.begin(), b = analysed.begin(); a != written.end(); ++a, ++b) {
+    ASSERT_EQ(a.key(), b.key());
+    if (a->is_number() && b->is_number())
+      EXPECT_NEAR(a->get<double>(), b->get<double>(), 1e-6 * std::fabs(a->get<double>())) << a.key();
+    else if (a->is_object() && b->is_object())
+      EXPECT_NEAR((*a)["stress_Pa"].get<double>(), (*b)["stress_Pa"].get<double>(),
+                  1e-6 * (*a)["stress_Pa"].get<double>()) << a.key();
+    else
+      EXPECT_EQ(*a, *b) << a.key();
+  }
+  EXPECT_EQ(analysed["status"], "complete");
   std::filesystem::remove_all(dir);
 }
 
