@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <variant>
@@ -11,10 +12,15 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// A library parameter inside Config (thmc::ContactParameters, thmc::BondParameters).
+struct LibraryField {
+  std::function<double&(Config&)> ref;
+};
+
 // One configuration key: where it lives in Config, its unit, its allowed range or values.
 struct Key {
-  const char* name;
-  std::variant<double Config::*, std::int64_t Config::*, bool Config::*, std::string Config::*> field;
+  std::string name;
+  std::variant<double Config::*, std::int64_t Config::*, bool Config::*, std::string Config::*, LibraryField> field;
   const char* unit;
   double lo, hi;           // numbers: lo <= v <= hi (lo_open: lo < v)
   bool lo_open;
@@ -22,8 +28,24 @@ struct Key {
   const char* meaning;
 };
 
-const std::vector<Key>& keys() {
-  static const std::vector<Key> k = {
+// The keys of one library parameter table: "<prefix><name>", with the library's unit, range and meaning.
+template <class Params>
+std::vector<Key> library_keys(const std::string& prefix, Params& (*group)(Config&), const char* skip = "") {
+  std::vector<Key> k;
+  for (const auto& e : thmc::parameter_table<Params>()) {
+    if (std::string(e.name) == skip) continue;
+    const auto member = e.member;
+    k.push_back({prefix + e.name, LibraryField{[group, member](Config& c) -> double& { return group(c).*member; }},
+                 e.unit, e.range.lo, e.range.hi, e.range.lo_open, nullptr, e.meaning});
+  }
+  return k;
+}
+thmc::ParticleParameters<double>& particle_of(Config& c) { return c.contact.particle; }
+thmc::ContactParameters<double>& contact_of(Config& c) { return c.contact; }
+thmc::BondParameters<double>& bond_of(Config& c) { return c.bond; }
+
+std::vector<Key> make_keys() {
+  std::vector<Key> k = {
       {"test", &Config::test, "", 0, 0, false, "ic|ctc|csr|prepare", "stress path (prepare: stop after the sample)"},
       {"sample.particles", &Config::particles, "", 2, 5e6, false, nullptr, "number of spheres"},
       {"sample.mean_radius", &Config::mean_radius, "m", 0, inf, true, nullptr, "mean sphere radius"},
@@ -34,24 +56,16 @@ const std::vector<Key>& keys() {
       {"sample.density", &Config::density, "kg/m^3", 0, inf, true, nullptr, "grain density"},
       {"sample.seed", &Config::seed, "", 0, 9e18, false, nullptr, "random seed of the generator"},
       {"sample.prepare_stress", &Config::prepare_stress, "Pa", 0, inf, true, nullptr, "vertical stress of the 1-D compression"},
-      {"sample.prepare_friction", &Config::prepare_friction, "", 0, 10, false, nullptr, "friction while the sample is prepared"},
+      {"sample.prepare_friction", &Config::prepare_friction, "", 0, inf, false, nullptr, "friction while the sample is prepared"},
       {"sample.prepare_strain_rate", &Config::prepare_strain_rate, "1/s", 0, inf, true, nullptr, "wall strain rate while the cloud compacts"},
       {"sample.prepare_tolerance", &Config::prepare_tolerance, "", 0, 1, true, nullptr, "equilibrium: mean unbalanced / mean contact force"},
       {"sample.file", &Config::sample_file, "", 0, 0, false, nullptr, "start from this prepared sample (test=prepare writes one)"},
-      {"grain.youngs_modulus", &Config::youngs_modulus, "Pa", 0, inf, true, nullptr, "E_p"},
-      {"grain.stiffness_ratio", &Config::stiffness_ratio, "", 0, inf, true, nullptr, "xi = K_np / K_sp"},
-      {"grain.rolling_coefficient", &Config::rolling_coefficient, "", 0, 1, true, nullptr, "beta, R_c = beta R"},
-      {"grain.crushing_coefficient", &Config::crushing_coefficient, "", 0, inf, false, nullptr, "zeta_c"},
-      {"grain.friction", &Config::friction, "", 0, 10, false, nullptr, "mu"},
       {"hydrate.enabled", &Config::hydrate, "", 0, 0, false, nullptr, "false: pure sand, no bonds"},
       {"hydrate.temperature", &Config::temperature, "K", 0, inf, true, nullptr, "T"},
       {"hydrate.pore_pressure", &Config::pore_pressure, "Pa", 0, inf, true, nullptr, "P"},
       {"hydrate.salinity", &Config::salinity, "wt%", 0, 26.4, false, nullptr, "w, NaCl"},
       {"hydrate.normalisation", &Config::normalisation, "", 0, 0, false, "published|exact|geometric", "reading of eqs. 21/22"},
       {"hydrate.saturation", &Config::saturation, "", 0, 1, true, nullptr, "target S_MH; lambda is solved from it"},
-      {"hydrate.critical_slenderness", &Config::critical_slenderness, "", 0, inf, false, nullptr, "m_cri: bond where g <= m_cri w_MH"},
-      {"hydrate.slenderness_floor", &Config::slenderness_floor, "", 0, inf, true, nullptr, "m_floor of the bond stiffness"},
-      {"hydrate.bond_poisson_ratio", &Config::bond_poisson_ratio, "", -1, 0.5, true, nullptr, "nu_b"},
       {"load.final_stress", &Config::final_stress, "Pa", 0, inf, true, nullptr, "IC and CSR end at this p'"},
       {"load.log_stress_rate", &Config::log_stress_rate, "1/s", 0, inf, true, nullptr, "IC / CTC consolidation: d ln(target)/dt"},
       {"load.confining_stress", &Config::confining_stress, "Pa", 0, inf, true, nullptr, "CTC confining stress"},
@@ -71,6 +85,23 @@ const std::vector<Key>& keys() {
       {"output.vtk_interval", &Config::vtk_interval, "steps", 0, 9e18, false, nullptr, "steps between VTK frames (0: none)"},
       {"output.progress_interval", &Config::progress_interval, "s", 0, inf, false, nullptr, "seconds between progress lines (0: none)"},
   };
+  // Library parameters after the sample keys (grain.*) and with the hydrate keys (hydrate.*).
+  const auto at = [&](const char* name) {
+    for (std::size_t n = 0; n < k.size(); ++n)
+      if (k[n].name == name) return k.begin() + std::ptrdiff_t(n);
+    return k.end();
+  };
+  const std::vector<Key> grain = library_keys("grain.", &particle_of);
+  k.insert(at("hydrate.enabled"), grain.begin(), grain.end());
+  const std::vector<Key> bond = library_keys("hydrate.", &bond_of, "radius_multiplier");
+  k.insert(at("load.final_stress"), bond.begin(), bond.end());
+  const std::vector<Key> contact = library_keys("hydrate.", &contact_of);
+  k.insert(at("load.final_stress"), contact.begin(), contact.end());
+  return k;
+}
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> k = make_keys();
   return k;
 }
 
@@ -119,6 +150,12 @@ void set(Config& c, const Key& k, const std::string& value, const std::string& o
     if (value == "true" || value == "1") c.**b = true;
     else if (value == "false" || value == "0") c.**b = false;
     else bad(k, value, origin, "must be true or false");
+  } else if (auto l = std::get_if<LibraryField>(&k.field)) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0') bad(k, value, origin, "not a number");
+    check_range(k, v, value, origin);
+    l->ref(c) = v;
   } else {
     const auto s = std::get<std::string Config::*>(k.field);
     if (k.choices) {
@@ -147,6 +184,7 @@ std::string format(const Config& c, const Key& k) {
   if (auto d = std::get_if<double Config::*>(&k.field)) os << number(c.**d);
   else if (auto i = std::get_if<std::int64_t Config::*>(&k.field)) os << c.**i;
   else if (auto b = std::get_if<bool Config::*>(&k.field)) os << (c.**b ? "true" : "false");
+  else if (auto l = std::get_if<LibraryField>(&k.field)) os << number(l->ref(const_cast<Config&>(c)));
   else os << c.*std::get<std::string Config::*>(k.field);
   return os.str();
 }

@@ -3,6 +3,8 @@
 // an unknown key or a bad value fails at once with a message naming the key.
 #pragma once
 
+#include <thmc/bond.hpp>
+
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -33,12 +35,11 @@ struct Config {
   double prepare_strain_rate = 50.0;       ///< wall strain rate while the cloud is compacted (1/s)
   double prepare_tolerance = 2e-3;         ///< equilibrium: mean unbalanced / mean contact force (-)
   std::string sample_file;                 ///< start from a prepared sample (thmc_dem test=prepare)
-  // grains (paper Table 3)
-  double youngs_modulus = 7e8;             ///< E_p (Pa)
-  double stiffness_ratio = 5.0;            ///< xi (-)
-  double rolling_coefficient = 0.25;       ///< beta (-)
-  double crushing_coefficient = 4.0;       ///< zeta_c (-)
-  double friction = 0.5;                   ///< mu (-)
+  // grains and bonds: the library's parameters (paper Table 3 defaults); keys grain.* and
+  // hydrate.bond_poisson_ratio, hydrate.critical_slenderness, hydrate.slenderness_floor come from
+  // the library's parameter tables (names, units, ranges)
+  thmc::ContactParameters<double> contact{};
+  thmc::BondParameters<double> bond{};     ///< radius_multiplier is solved from hydrate.saturation
   // hydrate
   bool hydrate = true;                     ///< false: pure sand (no bonds)
   double temperature = 278.0;              ///< K
@@ -46,9 +47,6 @@ struct Config {
   double salinity = 0.0;                   ///< wt% NaCl
   std::string normalisation = "published"; ///< published | exact | geometric (reading of eqs. 21/22)
   double saturation = 0.40;                ///< target S_MH (-), lambda is solved from it
-  double critical_slenderness = 0.05;      ///< m_cri (-)
-  double slenderness_floor = 0.05;         ///< m_floor (-)
-  double bond_poisson_ratio = 0.32;        ///< nu_b (-)
   // loading
   double final_stress = 40e6;              ///< IC and CSR end at p' = final_stress (Pa)
   double log_stress_rate = 1000.0;         ///< IC and CTC consolidation: d ln(sigma_target)/dt (1/s)

@@ -77,7 +77,7 @@ struct Row {
 
 /// Sums of one measured step.
 struct Measure {
-  double bond_stress[6], grain_stress[6];  ///< xx yy zz xy xz yz sums of f (x) l (N m)
+  thmc::StressSums<double> stress;         ///< eq. 25 sums of f (x) l, bond and grain parts (N m)
   double contact_force, unbalanced;        ///< sum |F| over contacts, sum |F_net| over particles (N)
   std::int64_t contacts, bonded;
 };
@@ -183,7 +183,8 @@ class Simulation {
   Axis axes_[3]{};
   // scalars
   Stage stage_ = Stage::compress_1d;
-  std::int64_t step_ = 0, rebuilds_ = 0, broken_tension_ = 0, broken_compression_ = 0, broken_compressed_ = 0;
+  std::int64_t step_ = 0, rebuilds_ = 0;
+  thmc::BreakageCounts breakage_{};   ///< broken bonds by envelope side and term, and broken while compressed
   double time_ = 0, dt_ = 0, max_disp2_ = 0, solid_volume_ = 0;
   double lambda_ = 0, saturation_ = 0;
   thmc::HydrateProperties<double> hydrate_{};

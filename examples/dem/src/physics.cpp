@@ -243,18 +243,17 @@ void Simulation::forces_impl() {
     const bool touching = thmc::dot(d, d) < rs * rs;
     if (!intact && !touching && !c.active) continue;  // no force, no history: nothing to do
     const thmc::PairKinematics<double> k{x_[c.i], x_[c.j], v_[c.i], v_[c.j], w_[c.i], w_[c.j], r_[c.i], r_[c.j]};
-    const double bond_normal_force = c.state.bond_normal_force;
     const Model::StepResult res = Model::step(params_, c.state, k, dt_, step_);
+    const thmc::BondEvent<double> event = thmc::bond_event<Model>(c.state, res.state);
     c.state = res.state;
     c.active = intact || touching;  // a pair that just separated has had its history cleared
-    if (intact && !Model::bonded(c.state)) {  // broke in this step
+    if (event.broke) {
       Bond& b = bonds_[std::size_t(c.bond)];
-      b.fate = c.state.failure_side == thmc::FailureSide::tension ? Fate::tension : Fate::compression;
-      b.term = c.state.failure_term;
+      b.fate = event.side == thmc::FailureSide::tension ? Fate::tension : Fate::compression;
+      b.term = event.term;
       b.step = step_;
-      b.normal_force = bond_normal_force;
-      ++(b.fate == Fate::tension ? broken_tension_ : broken_compression_);
-      broken_compressed_ += bond_normal_force > 0;
+      b.normal_force = event.normal_force;
+      breakage_.add(event);
     }
     const thmc::ContactForces<double>& fc = res.forces;
     f_[c.i] += fc.force_i;
@@ -262,18 +261,7 @@ void Simulation::forces_impl() {
     t_[c.i] += fc.torque_i;
     t_[c.j] += fc.torque_j;
     if constexpr (Measured) {
-      // eq. 25: sum of (force on j) (x) (x_j - x_i), split into the bond part and the grain part.
-      const Vec fb = -fc.bond_force_i, fg = fc.bond_force_i - fc.force_i;
-      const auto add = [&](double* s, const Vec& f) {
-        s[0] += f.x * d.x;
-        s[1] += f.y * d.y;
-        s[2] += f.z * d.z;
-        s[3] += 0.5 * (f.x * d.y + f.y * d.x);
-        s[4] += 0.5 * (f.x * d.z + f.z * d.x);
-        s[5] += 0.5 * (f.y * d.z + f.z * d.y);
-      };
-      add(m.bond_stress, fb);
-      add(m.grain_stress, fg);
+      m.stress.add(fc, d);  // eq. 25, bond and grain parts
       const double work = -thmc::dot(fc.force_i, d);  // > 0 in compression
       stress_share_[c.i] += work * r_[c.i] / rs;
       stress_share_[c.j] += work * r_[c.j] / rs;

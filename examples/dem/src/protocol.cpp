@@ -10,7 +10,7 @@
 namespace dem {
 namespace {
 
-constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', '1'};
+constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', '2'};  // 2: contact state laid out by parts
 
 thmc::Normalisation normalisation(const std::string& s) {
   if (s == "geometric") return thmc::Normalisation::geometric;
@@ -79,9 +79,8 @@ Simulation::Simulation(const Config& config) : cfg_(config) {
 Simulation::Simulation(const Config& config, NoSample) : cfg_(config) { set_parameters(); }
 
 void Simulation::set_parameters() {
-  params_.particle = {cfg_.youngs_modulus, cfg_.stiffness_ratio, cfg_.rolling_coefficient, cfg_.crushing_coefficient,
-                      stage_ == Stage::compress_1d ? cfg_.prepare_friction : cfg_.friction};
-  params_.bond_poisson_ratio = cfg_.bond_poisson_ratio;
+  params_ = cfg_.contact;
+  if (stage_ == Stage::compress_1d) params_.particle.friction = cfg_.prepare_friction;
   try {
     thmc::validate(params_);
   } catch (const thmc::invalid_argument& e) {
@@ -223,15 +222,15 @@ void Simulation::advance(std::int64_t n) {
 
 std::size_t Simulation::form_hydrate() {
   const double rmax = *std::max_element(r_.begin(), r_.end());
-  rebuild_neighbours(2 * cfg_.critical_slenderness * rmax);  // every candidate pair up to lambda = 1
+  rebuild_neighbours(2 * cfg_.bond.critical_slenderness * rmax);  // every candidate pair up to lambda = 1
   std::vector<thmc::ParticlePair<double>> pairs;
   pairs.reserve(contacts_.size());
-  auto gap = [&](const Contact& c) { return thmc::norm(x_[c.j] - x_[c.i]) - r_[c.i] - r_[c.j]; };
+  auto gap = [&](const Contact& c) { return thmc::surface_gap(x_[c.i], x_[c.j], r_[c.i], r_[c.j]); };
   for (const Contact& c : contacts_) pairs.push_back({r_[c.i], r_[c.j], gap(c)});
   const double void_volume = box_volume() - solid_volume_;
   thmc::RadiusMultiplierResult<double> lam{};
   try {
-    lam = thmc::solve_radius_multiplier(pairs, void_volume, cfg_.saturation, cfg_.critical_slenderness, 1e-4, 200);
+    lam = thmc::solve_radius_multiplier(pairs, void_volume, cfg_.saturation, cfg_.bond.critical_slenderness, 1e-4, 200);
   } catch (const thmc::invalid_argument& e) {
     throw config_error("config: key 'hydrate.saturation' = " + value_of(cfg_, "hydrate.saturation") +
                        " is impossible for this sample: " + e.what());
@@ -242,12 +241,10 @@ std::size_t Simulation::form_hydrate() {
   options.normalisation = normalisation(cfg_.normalisation);
   hydrate_ = thmc::hydrate_properties(thmc::Environment<double>{cfg_.temperature, cfg_.pore_pressure, cfg_.salinity},
                                       options);
-  const thmc::BondParameters<double> bond{lambda_, cfg_.critical_slenderness, cfg_.slenderness_floor};
+  thmc::BondParameters<double> bond = cfg_.bond;
+  bond.radius_multiplier = lambda_;
   for (Contact& c : contacts_) {
-    const double g = gap(c);
-    if (!thmc::forms_bond(r_[c.i], r_[c.j], g, lambda_, cfg_.critical_slenderness)) continue;
-    c.state = Model::create_bond(c.state, thmc::bond_properties(r_[c.i], r_[c.j], g, bond, hydrate_),
-                                 hydrate_.youngs_modulus);
+    if (!thmc::form_bond<Model>(c.state, r_[c.i], r_[c.j], gap(c), bond, hydrate_)) continue;
     c.bond = std::int32_t(bonds_.size());
     c.active = 1;
     bonds_.push_back(Bond{c.i, c.j, Fate::intact, thmc::FailureTerm::normal, -1, 0.0});
@@ -282,16 +279,16 @@ void Simulation::record_row() {
   r.eps_a = ref_height_ > 0 ? (ref_height_ - h) / ref_height_ : 0;
   r.eps_v = ref_volume_ > 0 ? (ref_volume_ - vol) / ref_volume_ : 0;
   const double nb = double(bonds_.size());
-  r.breakage_tension = nb > 0 ? double(broken_tension_) / nb : 0;
-  r.breakage_compression = nb > 0 ? double(broken_compression_) / nb : 0;
+  r.breakage_tension = nb > 0 ? double(breakage_.on_side(thmc::FailureSide::tension)) / nb : 0;
+  r.breakage_compression = nb > 0 ? double(breakage_.on_side(thmc::FailureSide::compression)) / nb : 0;
   r.breakage = r.breakage_tension + r.breakage_compression;
-  r.breakage_compressed = nb > 0 ? double(broken_compressed_) / nb : 0;
+  r.breakage_compressed = nb > 0 ? double(breakage_.compressed) / nb : 0;
   r.zm = mechanical_coordination(contact_count_, measure_.contacts);
   r.zm_bonded = mechanical_coordination(bond_count_, measure_.bonded);
   r.contacts = double(measure_.contacts);
   r.intact_bonds = double(measure_.bonded);
-  const double* b = measure_.bond_stress;
-  const double* g = measure_.grain_stress;
+  const double* b = measure_.stress.bond;
+  const double* g = measure_.stress.grain;
   r.sb_xx = b[0] / vol, r.sb_yy = b[1] / vol, r.sb_zz = b[2] / vol;
   r.sg_xx = g[0] / vol, r.sg_yy = g[1] / vol, r.sg_zz = g[2] / vol;
   r.p_bond = (b[0] + b[1] + b[2]) / (3 * vol);
@@ -331,7 +328,7 @@ void Simulation::serialise(Archive& a) {
   a(params_);
   a(x_), a(v_), a(w_), a(f_), a(t_), a(x_ref_), a(r_), a(stress_share_);
   a(contacts_), a(bonds_), a(axes_), a(stage_);
-  a(step_), a(rebuilds_), a(broken_tension_), a(broken_compression_), a(broken_compressed_);
+  a(step_), a(rebuilds_), a(breakage_);
   a(time_), a(dt_), a(max_disp2_), a(lambda_), a(saturation_), a(hydrate_);
   a(ramp_from_), a(ramp_to_), a(ramp_start_), a(ref_height_), a(ref_volume_);
   a(stage_start_time_), a(stage_start_step_), a(measure_), a(rows_);

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include "atom.h"
 #include "comm.h"
@@ -27,24 +30,31 @@ namespace {
 
 thmc::Vec3<double> vec(const double *a) { return {a[0], a[1], a[2]}; }
 
-// Parameter names accepted by pair_coeff, in restart-file order.
-const char *const coeff_names[] = {"youngs_modulus",      "stiffness_ratio",      "rolling_coefficient",
-                                   "crushing_coefficient", "friction",             "bond_poisson_ratio",
-                                   "radius_multiplier",   "critical_slenderness", "slenderness_floor"};
-constexpr int coeff_count = 9;
+// pair_coeff keywords, in restart-file order: the library's parameter tables (particle, contact,
+// bond), so names, units and ranges are the library's.
+struct Coeff {
+  std::string name;
+  std::function<double &(PairThmc::TypePair &)> field;
+};
 
-double *coeff_field(PairThmc::TypePair &c, int k) {
-  switch (k) {
-    case 0: return &c.contact.particle.youngs_modulus;
-    case 1: return &c.contact.particle.stiffness_ratio;
-    case 2: return &c.contact.particle.rolling_coefficient;
-    case 3: return &c.contact.particle.crushing_coefficient;
-    case 4: return &c.contact.particle.friction;
-    case 5: return &c.contact.bond_poisson_ratio;
-    case 6: return &c.bond.radius_multiplier;
-    case 7: return &c.bond.critical_slenderness;
-    default: return &c.bond.slenderness_floor;
-  }
+const std::vector<Coeff> &coeffs_table() {
+  static const std::vector<Coeff> table = [] {
+    std::vector<Coeff> v;
+    for (const auto &e : thmc::parameter_table<thmc::ParticleParameters<double>>()) {
+      const auto m = e.member;
+      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.contact.particle.*m; }});
+    }
+    for (const auto &e : thmc::parameter_table<thmc::ContactParameters<double>>()) {
+      const auto m = e.member;
+      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.contact.*m; }});
+    }
+    for (const auto &e : thmc::parameter_table<thmc::BondParameters<double>>()) {
+      const auto m = e.member;
+      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.bond.*m; }});
+    }
+    return v;
+  }();
+  return table;
 }
 
 Fix *fix_neigh_history_thmc_creator(LAMMPS *lmp, int narg, char **arg) {
@@ -103,18 +113,8 @@ void PairThmc::allocate() {
 
 // ---- the state seen from the other sphere --------------------------------------------------------
 
-PairThmc::State PairThmc::swapped(const State &s) {
-  // i <-> j: the normal and every vector acting on i flip (the force and moments on j are their
-  // opposites); the normal bond force and the twisting moments (about the flipped normal, with a
-  // flipped relative spin) keep their values, and so does everything scalar about the bond.
-  State t = s;
-  t.normal = -s.normal;
-  t.particle_shear_force = -s.particle_shear_force;
-  t.particle_rolling_moment = -s.particle_rolling_moment;
-  t.bond_shear_force = -s.bond_shear_force;
-  t.bond_rolling_moment = -s.bond_rolling_moment;
-  return t;
-}
+// The state seen from the other sphere: the library's descriptors say which fields flip.
+PairThmc::State PairThmc::swapped(const State &s) { return thmc::mirrored(s); }
 
 void PairThmc::transfer_history(double *source, double *target) {
   State s;
@@ -150,7 +150,8 @@ void PairThmc::compute(int eflag, int vflag) {
   double **firstvalue = fix_history->firstvalue;
 
   double extra[extra_count] = {};
-  double broken_now[8] = {};
+  thmc::BreakageCounts broken_now;
+  thmc::StressSums<double> stress;
   const State none{};
 
   for (int ii = 0; ii < inum; ii++) {
@@ -168,9 +169,9 @@ void PairThmc::compute(int eflag, int vflag) {
       State old;
       std::memcpy(&old, slot, sizeof(State));
 
-      // Same expression as thmc::contact_frame, so "touching" agrees with the library to the bit.
+      // The library's gap: "touching" agrees with the law's to the bit.
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - radi - radius[j];
+      const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radi, radius[j]);
       const bool touching = gap < 0.0;
       if (!touching && old.bond_status == thmc::BondStatus::none) {
         // No force, and nothing to remember (the library resets the particle history too).
@@ -193,9 +194,7 @@ void PairThmc::compute(int eflag, int vflag) {
       if (commit) {
         std::memcpy(slot, &r.state, sizeof(State));
         touch[jj] = 1;
-        if (old.bond_status == thmc::BondStatus::intact && r.state.bond_status == thmc::BondStatus::broken)
-          broken_now[(r.state.failure_side == thmc::FailureSide::compression ? 4 : 0) +
-                     static_cast<int>(r.state.failure_term)] += 1.0;
+        broken_now.add(thmc::bond_event<Model>(old, r.state));
       }
 
       const thmc::Vec3<double> &F = r.forces.force_i;
@@ -210,19 +209,15 @@ void PairThmc::compute(int eflag, int vflag) {
       extra[intact_bonds] += bonded ? 1.0 : 0.0;
       extra[particle_contacts] += touching ? 1.0 : 0.0;
       extra[total_coordination] += (touching || bonded) ? 1.0 : 0.0;
-      const thmc::Vec3<double> &B = r.forces.bond_force_i;
-      const thmc::Vec3<double> G = F - B;
-      const double del[3] = {-dx, -dy, -dz};
-      const double bv[6] = {del[0] * B.x, del[1] * B.y, del[2] * B.z, del[0] * B.y, del[0] * B.z, del[1] * B.z};
-      const double gv[6] = {del[0] * G.x, del[1] * G.y, del[2] * G.z, del[0] * G.y, del[0] * G.z, del[1] * G.z};
-      for (int k = 0; k < 6; ++k) {
-        extra[bond_virial + k] += bv[k];
-        extra[grain_virial + k] += gv[k];
-      }
+      stress.add(r.forces, {dx, dy, dz});
     }
   }
+  for (int k = 0; k < 6; ++k) {
+    extra[bond_virial + k] = stress.bond[k];
+    extra[grain_virial + k] = stress.grain[k];
+  }
 
-  for (int k = 0; k < 8; ++k) delta_broken[k] += broken_now[k];
+  for (int k = 0; k < 8; ++k) delta_broken[k] += static_cast<double>(broken_now.by_mode[k / 4][k % 4]);
   if (neighbor->ago == 0) fold_counters();  // reneighboring steps are collective: keep the base current
 
   const double natoms = atom->natoms > 0 ? static_cast<double>(atom->natoms) : 1.0;
@@ -306,15 +301,14 @@ void PairThmc::form_bonds() {
       State s;
       std::memcpy(&s, slot, sizeof(State));
       if (s.bond_status != thmc::BondStatus::none) continue;  // intact stays, broken does not re-form
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - radius[i] - radius[j];
+      const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
       const TypePair &c = pair_coeffs(type[i], type[j]);
       try {
         if (!thmc::forms_bond(radius[i], radius[j], gap, c.bond.radius_multiplier, c.bond.critical_slenderness))
           continue;
         const thmc::HydrateProperties<double> h =
             environment_per_atom ? hydrate(pair_environment(i, j, global)) : global_hydrate;
-        s = Model::create_bond(s, thmc::bond_properties(radius[i], radius[j], gap, c.bond, h), h.youngs_modulus);
+        if (!thmc::form_bond<Model>(s, radius[i], radius[j], gap, c.bond, h)) continue;
       } catch (const std::exception &e) {
         error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
       }
@@ -405,10 +399,11 @@ void PairThmc::coeff(int narg, char **arg) {
 
   TypePair c{};  // library defaults (paper Table 3)
   for (int iarg = 2; iarg < narg; iarg += 2) {
-    int k = 0;
-    while (k < coeff_count && strcmp(arg[iarg], coeff_names[k]) != 0) ++k;
-    if (k == coeff_count) error->all(FLERR, std::string("pair_coeff thmc: unknown parameter ") + arg[iarg]);
-    *coeff_field(c, k) = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    const std::vector<Coeff> &table = coeffs_table();
+    std::size_t k = 0;
+    while (k < table.size() && table[k].name != arg[iarg]) ++k;
+    if (k == table.size()) error->all(FLERR, std::string("pair_coeff thmc: unknown parameter ") + arg[iarg]);
+    table[k].field(c) = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
   }
   try {
     thmc::validate(c.contact);
@@ -544,7 +539,7 @@ void PairThmc::write_restart(FILE *fp) {
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j])
-        for (int k = 0; k < coeff_count; ++k) fwrite(coeff_field(pair_coeffs(i, j), k), sizeof(double), 1, fp);
+        for (const Coeff &k : coeffs_table()) fwrite(&k.field(pair_coeffs(i, j)), sizeof(double), 1, fp);
     }
 }
 
@@ -557,12 +552,13 @@ void PairThmc::read_restart(FILE *fp) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j]) {
-        double value[coeff_count];
-        if (me == 0) utils::sfread(FLERR, value, sizeof(double), coeff_count, fp, nullptr, error);
-        MPI_Bcast(value, coeff_count, MPI_DOUBLE, 0, world);
-        for (int k = 0; k < coeff_count; ++k) {
-          *coeff_field(pair_coeffs(i, j), k) = value[k];
-          *coeff_field(pair_coeffs(j, i), k) = value[k];
+        const std::vector<Coeff> &table = coeffs_table();
+        std::vector<double> value(table.size());
+        if (me == 0) utils::sfread(FLERR, value.data(), sizeof(double), value.size(), fp, nullptr, error);
+        MPI_Bcast(value.data(), static_cast<int>(value.size()), MPI_DOUBLE, 0, world);
+        for (std::size_t k = 0; k < table.size(); ++k) {
+          table[k].field(pair_coeffs(i, j)) = value[k];
+          table[k].field(pair_coeffs(j, i)) = value[k];
         }
       }
     }

@@ -35,7 +35,7 @@ class PairThmc : public Pair {
     particle_contacts = 10,   ///< overlapping pairs
     bonded_coordination = 11, ///< 2 intact / N
     total_coordination = 12,  ///< 2 (pairs overlapping or bonded) / N
-    bond_virial = 13,         ///< 6 entries xx yy zz xy xz yz (N m): sum of F_bond,i (x) (x_i - x_j)
+    bond_virial = 13,         ///< 6 entries xx yy zz xy xz yz (N m): thmc::StressSums (eq. 25), bond part, symmetric
     grain_virial = 19,        ///< 6 entries: the particle (grain) part, the rest of the pair virial
     extra_count = 25
   };
