@@ -153,17 +153,19 @@ template <class State>
 void validate_state(const State& s) {
   for_each_field(s, [](const FieldInfo& f, const auto& v) {
     using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
-    const std::string name = std::string("state.") + f.name;
+    const auto name = [&] { return std::string("state.") + f.name; };  // built only on failure
     if constexpr (std::is_floating_point_v<V>) {
-      detail::require_finite(name.c_str(), v, f.unit);
+      if (!std::isfinite(v)) detail::require_finite(name().c_str(), v, f.unit);
     } else if constexpr (std::is_enum_v<V>) {
       const long long code = static_cast<long long>(v);
       if (code < 0 || code >= f.codes)
-        detail::throw_invalid(name.c_str(), code, "", "must be a code from 0 to " + std::to_string(f.codes - 1));
+        detail::throw_invalid(name().c_str(), code, "", "must be a code from 0 to " + std::to_string(f.codes - 1));
     } else if constexpr (!std::is_integral_v<V>) {
-      detail::require_finite(name.c_str(), v.x, f.unit);
-      detail::require_finite(name.c_str(), v.y, f.unit);
-      detail::require_finite(name.c_str(), v.z, f.unit);
+      if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) {
+        detail::require_finite(name().c_str(), v.x, f.unit);
+        detail::require_finite(name().c_str(), v.y, f.unit);
+        detail::require_finite(name().c_str(), v.z, f.unit);
+      }
     }
   });
 }

@@ -1,6 +1,6 @@
 """Bond layer: geometry and hydrate volume (eqs. 10-13), creation rule, S_MH and the lambda solver
 (eq. 14), stiffness (Table 2 bottom), failure envelope (eqs. 5-9), bond properties. Checked against
-PHYSICS.md values, independent quadrature, and direct C++ calls (thmc._core._scalar)."""
+docs/physics.md values, independent quadrature, and direct C++ calls (thmc._core._scalar)."""
 import math
 
 import numpy as np
@@ -13,7 +13,7 @@ from _thmc_helpers import assert_quoted, bisect, gauss_legendre, geometric_gauss
 
 # ---- geometry and volume ------------------------------------------------------------------------
 
-# PHYSICS.md section 3, Monte Carlo check values with r1 = 1: (r2, R_b, g) -> V.
+# docs/physics.md section 3, Monte Carlo check values with r1 = 1: (r2, R_b, g) -> V.
 MONTE_CARLO = [(1, 0.9, 0.09, 1.47652), (1, 0.9, 0.0, 1.24750), (1, 0.9, -0.1, 1.00848),
                (1, 0.9, -0.5, 0.33513), (2, 0.9, -0.3, 0.30623), (3, 0.5, -0.05, 0.03435)]
 
@@ -97,7 +97,7 @@ def test_saturation_check_value_0_149_per_bond():
     r1, r2, g, void = packing()
     s = thmc.hydrate_saturation(r1, r2, g, void, 0.9)
     assert s.bonded_pairs == 300
-    assert_quoted(s.saturation / 6, 0.149, 3)  # S_MH = 0.149 Z_b (PHYSICS.md 3), e = 1
+    assert_quoted(s.saturation / 6, 0.149, 3)  # S_MH = 0.149 Z_b (docs/physics.md 3), e = 1
     assert s.hydrate_volume == pytest.approx(300 * thmc.bond_volume(1e-4, 1e-4, 0.0, 0.9), rel=1e-13)
 
 
@@ -126,7 +126,7 @@ def test_radius_multiplier_reports_a_target_inside_a_jump():
 
 # ---- stiffness ----------------------------------------------------------------------------------
 
-# PHYSICS.md section 4, per unit E_b, n = 1/0.9: m -> K_nb / (E w), K_rb / (E w^3).
+# docs/physics.md section 4, per unit E_b, n = 1/0.9: m -> K_nb / (E w), K_rb / (E w^3).
 STIFFNESS = [(0.2, 1.938, 0.0937), (0.1, 2.789, 0.1203), (0.05, 3.767, 0.1428),
              (0.01, 6.331, 0.1748), (0.001, 10.27, 0.1887), (1e-6, 22.31, 0.1914)]
 
@@ -139,7 +139,7 @@ def test_equal_sphere_stiffness_matches_physics_md(m, kn, kr):
     k = thmc.bond_stiffness(E, 0.3, r, r, m * w, lam, m_floor=1e-9)
     digits_n = 3 if kn < 10 else 2
     assert_quoted(k.kn / (E * w), kn, digits_n)
-    # One unit of the last quoted digit: PHYSICS.md's 0.1748 at m = 0.01 is 0.174746 (30-digit mpmath
+    # One unit of the last quoted digit: docs/physics.md's 0.1748 at m = 0.01 is 0.174746 (30-digit mpmath
     # quadrature of the defining integral), a rounding slip; the other entries round exactly.
     assert abs(k.kr / (E * w ** 3) - kr) <= 1e-4
     assert thmc.normal_stiffness_factor(1 / 0.9, m) == pytest.approx(k.kn / (E * w), rel=1e-13)
@@ -156,7 +156,7 @@ def test_shear_and_twisting_follow_the_poisson_ratio():
 
 
 def quadrature_stiffness(E, r1, r2, g, lam):
-    """K_nb = pi E int_0^U dt / h, K_rb = (pi E / 2) int_0^U t dt / h, t = rho^2, U = R_b^2 (PHYSICS.md 4),
+    """K_nb = pi E int_0^U dt / h, K_rb = (pi E / 2) int_0^U t dt / h, t = rho^2, U = R_b^2 (docs/physics.md 4),
     Gauss-Legendre on panels doubling in width away from t = 0, where the integrand peaks."""
     U = (lam * min(r1, r2)) ** 2
     h = lambda t: gap_height(t, r1, r2, g)  # noqa: E731

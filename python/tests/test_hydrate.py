@@ -1,4 +1,4 @@
-"""Hydrate layer (eqs. 15-24): PHYSICS.md reference values, independent checks, and equality with
+"""Hydrate layer (eqs. 15-24): docs/physics.md reference values, independent checks, and equality with
 direct C++ calls (thmc._core._scalar binds the same functions one value at a time)."""
 import math
 
@@ -13,7 +13,7 @@ MPa = 1e6
 W = [0.0, 3.0, 6.0, 10.0]
 
 
-# ---- PHYSICS.md section 6 ---------------------------------------------------------------------
+# ---- docs/physics.md section 6 ---------------------------------------------------------------------
 
 def test_equilibrium_pressure_at_278K_matches_physics_md():
     assert_quoted(thmc.equilibrium_pressure(278.0, W) / MPa, [4.185, 4.668, 5.426, 7.072], 3)
@@ -43,7 +43,7 @@ def test_equilibrium_temperature_inverts_pressure():
     np.testing.assert_allclose(thmc.equilibrium_temperature(P, w), np.broadcast_to(T, P.shape), rtol=1e-13)
 
 
-# ---- PHYSICS.md section 10: independent anchors -----------------------------------------------
+# ---- docs/physics.md section 10: independent anchors -----------------------------------------------
 
 EXPERIMENT = [(190.15, 0.089), (243.15, 0.983), (262.4, 1.840), (278.1, 4.249),
               (283.8, 7.579), (289.4, 14.414), (294.7, 28.866), (302.1, 74.291)]
@@ -54,7 +54,7 @@ def test_moridis_curve_gives_4_245MPa_at_278K():
 
 
 def test_moridis_polynomial_equals_published_coefficients_above_275K():
-    # ln(P/MPa) = sum a_i T^i, the published coefficients (PHYSICS.md 10), evaluated in exact rational
+    # ln(P/MPa) = sum a_i T^i, the published coefficients (docs/physics.md 10), evaluated in exact rational
     # arithmetic (fractions of the decimal strings) so the cancellation of the raw polynomial does not matter.
     from fractions import Fraction
     a = [Fraction(c) for c in ("-1.94138504464560e5", "3.31018213397926e3", "-2.25540264493806e1",
@@ -73,7 +73,7 @@ def test_experimental_points_paper_within_13_percent_moridis_within_6_percent():
     assert np.all(np.abs(moridis / P - 1) <= 0.06)
 
 
-# ---- PHYSICS.md section 7: the reference table at 278 K, 10 MPa, alpha_s = 30 ------------------
+# ---- docs/physics.md section 7: the reference table at 278 K, 10 MPa, alpha_s = 30 ------------------
 
 def test_strength_table_published_normalisation():
     L = thmc.stability_distance(278.0, 10e6, W)
@@ -115,7 +115,7 @@ def test_outside_the_field_strengths_vanish_and_modulus_is_E50_of_zero():
 
 def test_geometric_L_is_the_euclidean_distance_to_the_equilibrium_curve():
     # Brute force: distance to every segment of the sampled boundary y = 35 (f - x) (x <= f),
-    # 7.5 (f - x) (x > f) in the plane x = T0/T, y = ln(P/P0) (PHYSICS.md 6), the kink a vertex.
+    # 7.5 (f - x) (x > f) in the plane x = T0/T, y = ln(P/P0) (docs/physics.md 6), the kink a vertex.
     rng = np.random.default_rng(1)
     for w in W:
         f = 1 + 0.00253 * (w / 3) + 0.00059 * (w / 3) ** 2
@@ -138,7 +138,7 @@ def test_zones_and_the_I_II_boundary():
     assert P_b > P_eq
     zones = thmc.stability_zone(T, [0.99 * P_eq, 1.01 * P_eq, 0.99 * P_b, 1.01 * P_b], w)
     assert list(zones) == [thmc.Zone.III, thmc.Zone.II, thmc.Zone.II, thmc.Zone.I]
-    # Only the geometric reading is continuous across the bisector (PHYSICS.md 6).
+    # Only the geometric reading is continuous across the bisector (docs/physics.md 6).
     L = thmc.stability_distance(T, P_b * np.array([1 - 1e-9, 1 + 1e-9]), w, "geometric")
     assert L[0] == pytest.approx(L[1], rel=1e-6)
     L = thmc.stability_distance(T, P_b * np.array([1 - 1e-9, 1 + 1e-9]), w, "published")
@@ -172,7 +172,7 @@ def test_wright_omega_solves_its_equation():
     assert thmc.wright_omega(1.0) == pytest.approx(1.0, rel=1e-15)
 
 
-# ---- PHYSICS.md section 8: Weibull size effect ------------------------------------------------
+# ---- docs/physics.md section 8: Weibull size effect ------------------------------------------------
 
 def test_reference_cylinder_and_the_alpha_30_modulus():
     v_ref = thmc.reference_cylinder_volume()

@@ -120,7 +120,7 @@ def test_state_survives_save_and_load():
 def test_particle_normal_force_is_2_Ep_R_overlap():
     r1, r2, overlap = 1e-4, 2e-4, 1e-6
     forces, state = thmc.step(PARAMS, thmc.contact_state("particle_only"), pair(r1, r2, r1 + r2 - overlap), 1e-8)
-    R = 2 * r1 * r2 / (r1 + r2)  # PHYSICS.md section 2
+    R = 2 * r1 * r2 / (r1 + r2)  # docs/physics.md section 2
     assert forces.force_i.shape == (3,)
     np.testing.assert_allclose(forces.force_i, [0.0, 0.0, -2 * 7e8 * R * overlap], rtol=1e-12, atol=0)
     assert np.all(forces.bond_force_i == 0) and np.all(forces.torque_i == 0)

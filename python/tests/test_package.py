@@ -73,6 +73,61 @@ def test_stub_enums_and_named_tuples_match_the_runtime():
             assert fields == runtime._fields, node.name
 
 
+PARAMETER_CLASSES = ["ParticleParameters", "ContactParameters", "BondParameters"]
+
+
+def runtime_init(cls):
+    """(name, default text) of a pybind11 class's __init__ arguments after self, from its signature line."""
+    first = cls.__init__.__doc__.splitlines()[0]
+    inside = first[first.index("(") + 1:first.rindex(") ->")]
+    parts = [part for part in re.split(r",\s*(?![^\[\(]*[\]\)])", inside) if part.strip()]
+    return [(part.split(":")[0].strip(), part.partition("=")[2].strip()) for part in parts[1:]]
+
+
+def attributes(cls):
+    return [name for name, value in vars(cls).items() if isinstance(value, property)]
+
+
+@pytest.mark.parametrize("name", PARAMETER_CLASSES)
+def test_stub_parameter_classes_match_the_runtime(name):
+    # The runtime keywords, defaults and attributes come from the C++ parameter tables; the stubs are
+    # written by hand and must follow them.
+    node = next(n for n in stub_tree().body if isinstance(n, ast.ClassDef) and n.name == name)
+    runtime = getattr(thmc, name)
+    assert [n.target.id for n in node.body if isinstance(n, ast.AnnAssign)] == attributes(runtime)
+    init = next(n for n in node.body if isinstance(n, ast.FunctionDef) and n.name == "__init__")
+    arguments = runtime_init(runtime)
+    assert [a.arg for a in init.args.args[1:]] == [a for a, _ in arguments]
+    assert len(init.args.defaults) == len(arguments)
+    for (argument, default), stub in zip(arguments, init.args.defaults):
+        if not (isinstance(stub, ast.Constant) and stub.value is Ellipsis):
+            assert float(default) == ast.literal_eval(stub), argument
+
+
+@pytest.mark.parametrize("name", PARAMETER_CLASSES)
+def test_parameter_docstrings_give_unit_range_and_default(name):
+    cls = getattr(thmc, name)
+    for attribute in attributes(cls):
+        if attribute == "particle":
+            continue
+        doc = getattr(cls, attribute).__doc__
+        default = getattr(cls(), attribute)
+        assert re.match(r"\[[^\]]+\] must be (>|>=|in) .* \(default " + re.escape(repr(default)) + r"\): .+", doc), doc
+        assert attribute + " " + doc in cls.__doc__
+
+
+@pytest.mark.parametrize("model", ["full", "particle_only", "all"])
+def test_state_dtype_docstring_names_every_field(model):
+    dtype = thmc.state_dtype(model)
+    doc = thmc.state_dtype.__doc__
+    assert f"'{model}': " in doc
+    for name in dtype.names:
+        assert re.search(rf"\b{name} [\[(]", doc), name
+        sub = dtype.fields[name][0]
+        for field in sub.names or ():
+            assert re.search(rf"\b{field} \[", doc), field
+
+
 def test_public_functions_have_docstrings_with_units_or_equations():
     undocumented = []
     for name in thmc.__all__:

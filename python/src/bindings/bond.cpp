@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "descriptors.hpp"
 #include "enums.hpp"
 #include "thmc/bond/envelope.hpp"
 #include "thmc/bond/geometry.hpp"
@@ -122,7 +123,7 @@ void init_bond(py::module_& m) {
         return map_reals<2>({gap, bond_width}, A2{"gap", "bond_width"},
                             [](const Arr2& x) { return thmc::slenderness(x[0], x[1]); });
       },
-      doc("Bond slenderness m = g / w_MH [-] (PHYSICS.md 3).", "gap [m]; bond_width [m] > 0.").c_str(),
+      doc("Bond slenderness m = g / w_MH [-] (docs/physics.md 3).", "gap [m]; bond_width [m] > 0.").c_str(),
       py::arg("gap"), py::arg("bond_width"));
   m.def(
       "diameter_ratio",
@@ -130,7 +131,7 @@ void init_bond(py::module_& m) {
         return map_reals<2>({equivalent_diameter, bond_width}, A2{"equivalent_diameter", "bond_width"},
                             [](const Arr2& x) { return thmc::diameter_ratio(x[0], x[1]); });
       },
-      doc("Diameter ratio n = D_b / w_MH [-] (PHYSICS.md 3).", "equivalent_diameter, bond_width [m] > 0.").c_str(),
+      doc("Diameter ratio n = D_b / w_MH [-] (docs/physics.md 3).", "equivalent_diameter, bond_width [m] > 0.").c_str(),
       py::arg("equivalent_diameter"), py::arg("bond_width"));
   m.def(
       "bond_geometry",
@@ -181,7 +182,7 @@ void init_bond(py::module_& m) {
         });
         return finish(out, b.scalar());
       },
-      doc("Bond creation rule at hydrate formation: a bond forms where g <= m_cri w_MH (PHYSICS.md 3; "
+      doc("Bond creation rule at hydrate formation: a bond forms where g <= m_cri w_MH (docs/physics.md 3; "
           "overlapping pairs always bond).",
           std::string(kPair) + " m_cri: critical slenderness [-] >= 0 (default 0.05).")
           .c_str(),
@@ -219,7 +220,7 @@ void init_bond(py::module_& m) {
       py::arg("r1"), py::arg("r2"), py::arg("gap"), py::arg("void_volume"), py::arg("target_saturation"),
       py::arg("m_cri") = 0.05, py::arg("tolerance") = 1e-9, py::arg("max_iterations") = 200);
 
-  // ---- stiffness (Table 2 bottom, PHYSICS.md 4) ----
+  // ---- stiffness (Table 2 bottom, docs/physics.md 4) ----
   m.def(
       "bond_stiffness",
       [](py::object E_b, py::object nu_b, py::object r1, py::object r2, py::object gap, py::object lam,
@@ -244,7 +245,7 @@ void init_bond(py::module_& m) {
         const bool sc = b.scalar();
         return make_result("BondStiffness", finish(kn, sc), finish(ks, sc), finish(kr, sc), finish(kt, sc));
       },
-      doc("Bond stiffnesses (Table 2 bottom with the corrected prefactors, PHYSICS.md 4) as thmc.BondStiffness("
+      doc("Bond stiffnesses (Table 2 bottom with the corrected prefactors, docs/physics.md 4) as thmc.BondStiffness("
           "kn, ks [N/m], kr, kt [N m/rad]): parallel springs over the bond disk, K_nb = int E_b 2 pi rho / h, "
           "K_rb = int E_b pi rho^3 / h, K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b); exact integrals "
           "for equal and unequal radii, slenderness floored at m_floor.",
@@ -259,7 +260,7 @@ void init_bond(py::module_& m) {
         return map_reals<2>({n, m_}, A2{"n", "m"},
                             [](const Arr2& x) { return thmc::normal_stiffness_factor(x[0], x[1]); });
       },
-      doc("K_nb / (E_b w_MH) for equal spheres [-] (Table 2, corrected prefactor pi E_b D_b / 2; PHYSICS.md 4).",
+      doc("K_nb / (E_b w_MH) for equal spheres [-] (Table 2, corrected prefactor pi E_b D_b / 2; docs/physics.md 4).",
           "n = D_b / w_MH >= 1; m = g / w_MH > 0.")
           .c_str(),
       py::arg("n"), py::arg("m"));
@@ -270,7 +271,7 @@ void init_bond(py::module_& m) {
                             [](const Arr2& x) { return thmc::rolling_stiffness_factor(x[0], x[1]); });
       },
       doc("K_rb / (E_b w_MH^3) for equal spheres [-] (Table 2, corrected prefactor pi E_b D_b^3 / 16; "
-          "PHYSICS.md 4).",
+          "docs/physics.md 4).",
           "n = D_b / w_MH >= 1; m = g / w_MH > 0.")
           .c_str(),
       py::arg("n"), py::arg("m"));
@@ -425,47 +426,21 @@ void init_bond(py::module_& m) {
 
   // ---- bond parameters and properties ----
   using BP = thmc::BondParameters<double>;
-  py::class_<BP>(m, "BondParameters", "Scene-wide bond parameters (paper Table 3 defaults).")
-      .def(py::init([](double radius_multiplier, double critical_slenderness, double slenderness_floor) {
-             BP p;
-             p.radius_multiplier = radius_multiplier;
-             p.critical_slenderness = critical_slenderness;
-             p.slenderness_floor = slenderness_floor;
-             thmc::validate(p);
-             return p;
-           }),
-           py::arg("radius_multiplier") = BP{}.radius_multiplier,
-           py::arg("critical_slenderness") = BP{}.critical_slenderness,
-           py::arg("slenderness_floor") = BP{}.slenderness_floor)
-      .def_readwrite("radius_multiplier", &BP::radius_multiplier,
-                     "lambda [-] in (0, 1]: R_b = lambda min(r1, r2); from S_MH (eq. 14), paper 0.9")
-      .def_readwrite("critical_slenderness", &BP::critical_slenderness,
-                     "m_cri [-] >= 0: a bond forms where g <= m_cri w_MH (default 0.05)")
-      .def_readwrite("slenderness_floor", &BP::slenderness_floor,
-                     "m_floor [-] > 0: the stiffness uses max(m, m_floor) (default 0.05)")
-      .def("validate", [](const BP& p) { thmc::validate(p); }, "Raises thmc.InvalidArgument for an invalid field.")
-      .def("__repr__",
-           [](const BP& p) {
-             return "BondParameters(radius_multiplier=" + number(p.radius_multiplier) +
-                    ", critical_slenderness=" + number(p.critical_slenderness) +
-                    ", slenderness_floor=" + number(p.slenderness_floor) + ")";
-           })
-      .def("__eq__",
-           [](const BP& a, const BP& b) {
-             return a.radius_multiplier == b.radius_multiplier && a.critical_slenderness == b.critical_slenderness &&
-                    a.slenderness_floor == b.slenderness_floor;
-           })
-      .def(py::pickle(
-          [](const BP& p) { return py::make_tuple(p.radius_multiplier, p.critical_slenderness, p.slenderness_floor); },
-          [](const py::tuple& t) {
-            BP p;
-            p.radius_multiplier = t[0].cast<double>();
-            p.critical_slenderness = t[1].cast<double>();
-            p.slenderness_floor = t[2].cast<double>();
-            thmc::validate(p);
-            return p;
-          }));
+  py::class_<BP> bond_parameters(
+      m, "BondParameters",
+      (std::string("Scene-wide bond parameters (paper Table 3 defaults). Validated on construction and when "
+                   "unpickled; messages name bond.<field>.\n\nFields:") +
+       parameter_list_doc<BP>())
+          .c_str());
+  def_parameter_init(bond_parameters, std::make_index_sequence<kParameterCount<BP>>{});
+  def_parameter_attributes(bond_parameters);
+  def_parameter_methods(bond_parameters, "BondParameters", "Raises thmc.InvalidArgument for an invalid field.", true);
+  bond_parameters.def("__eq__", [](const BP& a, const BP& b) { return parameters_equal(a, b); });
 
+  // bond_properties: thmc.BondProperties, the fields of the state's bond group (bond_property_fields).
+  std::string properties_fields;
+  for (const BondPropertyField& f : bond_property_fields())
+    properties_fields += (properties_fields.empty() ? "" : ", ") + f.name + " " + f.meaning + " [" + f.unit + "]";
   m.def(
       "bond_properties",
       [](py::object r1, py::object r2, py::object gap, py::object hydrate, py::object bond) {
@@ -479,7 +454,8 @@ void init_bond(py::module_& m) {
                               real_array(hydrate.attr("tensile_strength"), "hydrate.tensile_strength")},
                              {"r1", "r2", "gap", "hydrate.youngs_modulus", "hydrate.compressive_strength",
                               "hydrate.tensile_strength"});
-        constexpr std::size_t F = 5;
+        constexpr std::size_t F = kBondPropertyCount;
+        const std::vector<BondPropertyField>& property_fields = bond_property_fields();
         std::array<py::array_t<double>, F> out;
         std::array<double*, F> o{};
         for (std::size_t k = 0; k < F; ++k) {
@@ -492,17 +468,15 @@ void init_bond(py::module_& m) {
           h.compressive_strength = load(p[4]);
           h.tensile_strength = load(p[5]);
           const thmc::BondProperties<double> bp = thmc::bond_properties(load(p[0]), load(p[1]), load(p[2]), params, h);
-          const double v[F] = {bp.normal_stiffness, bp.rolling_stiffness, bp.tensile_resistance,
-                               bp.compressive_resistance, bp.bond_radius};
-          for (std::size_t k = 0; k < F; ++k) o[k][i] = v[k];
+          for (std::size_t k = 0; k < F; ++k)
+            std::memcpy(&o[k][i], reinterpret_cast<const char*>(&bp) + property_fields[k].offset, sizeof(double));
         });
         py::tuple fields(F);
         for (std::size_t k = 0; k < F; ++k) fields[k] = finish(out[k], b.scalar());
         return result_type("BondProperties")(*fields);
       },
-      doc("Per-bond constants at bond formation as thmc.BondProperties(normal_stiffness K_nb [N/m], "
-          "rolling_stiffness K_rb [N m/rad], tensile_resistance R_nt [N], compressive_resistance R_nc [N], "
-          "bond_radius R_b [m]) (Table 2 bottom, eqs. 6a,b).",
+      doc("Per-bond constants at bond formation as thmc.BondProperties(" + properties_fields +
+              ") (Table 2 bottom, eqs. 6a,b).",
           "r1, r2 [m] > 0; gap [m]; hydrate: a thmc.HydrateProperties (hydrate_properties(), fields may be arrays); "
           "bond: a thmc.BondParameters (None: the defaults).")
           .c_str(),

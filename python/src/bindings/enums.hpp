@@ -33,7 +33,7 @@ THMC_PY_ENUM(thmc::Zone, "Zone",
              {"I", thmc::Zone::I}, {"II", thmc::Zone::II}, {"III", thmc::Zone::III})
 THMC_PY_ENUM(thmc::Normalisation, "Normalisation",
              "Reading of eqs. 21/22 for the stability distance L: 'published' (eq. 22 as printed, the paper's "
-             "own), 'exact' (eq. 21 unrounded) or 'geometric' (true Euclidean distance). PHYSICS.md section 6.",
+             "own), 'exact' (eq. 21 unrounded) or 'geometric' (true Euclidean distance). docs/physics.md section 6.",
              {"published", thmc::Normalisation::published}, {"exact", thmc::Normalisation::exact},
              {"geometric", thmc::Normalisation::geometric})
 THMC_PY_ENUM(thmc::TensileSolver, "TensileSolver",
@@ -67,7 +67,7 @@ THMC_PY_ENUM(thmc::RadiusMultiplierStatus, "RadiusMultiplierStatus",
              {"unreachable", thmc::RadiusMultiplierStatus::unreachable})
 THMC_PY_ENUM(EquilibriumCurve, "EquilibriumCurve",
              "Equilibrium curve: 'paper' (the paper's bilinear fit, eqs. 15/18) or 'moridis' (Moridis 2003, "
-             "pure water, 190-305 K; PHYSICS.md section 10).",
+             "pure water, 190-305 K; docs/physics.md section 10).",
              {"paper", EquilibriumCurve::paper}, {"moridis", EquilibriumCurve::moridis})
 
 #undef THMC_PY_ENUM

@@ -51,7 +51,7 @@ void init_hydrate(py::module_& m) {
       [](py::object w) {
         return map_reals<1>({w}, A{"w"}, [](const std::array<double, 1>& x) { return thmc::kink_temperature(x[0]); });
       },
-      doc("Kink temperature T0(w) = 273 K / f(w) [K] where the two branches of eq. 18 meet (PHYSICS.md 6).",
+      doc("Kink temperature T0(w) = 273 K / f(w) [K] where the two branches of eq. 18 meet (docs/physics.md 6).",
           "w: salinity [wt% NaCl], 0 to 26.4.")
           .c_str(),
       py::arg("w"));
@@ -65,9 +65,9 @@ void init_hydrate(py::module_& m) {
         return map_reals<2>({T, w}, A2{"T", "w"},
                             [](const std::array<double, 2>& x) { return thmc::equilibrium_pressure(x[0], x[1]); });
       },
-      doc("Hydrate equilibrium pressure P_eq(T, w) [Pa] (eqs. 15/18, branches as corrected in PHYSICS.md 6).",
+      doc("Hydrate equilibrium pressure P_eq(T, w) [Pa] (eqs. 15/18, branches as corrected in docs/physics.md 6).",
           "T: temperature [K]; w: salinity [wt% NaCl], 0 to 26.4. curve: 'paper' (default, the paper's bilinear "
-          "curve) or 'moridis' (Moridis 2003, pure water only, T in [190, 305] K; PHYSICS.md 10).")
+          "curve) or 'moridis' (Moridis 2003, pure water only, T in [190, 305] K; docs/physics.md 10).")
           .c_str(),
       py::arg("T"), py::arg("w"), py::arg("curve") = "paper");
   m.def(
@@ -134,7 +134,7 @@ void init_hydrate(py::module_& m) {
       },
       doc("Stability distance L [-] and zone (eqs. 21/22) as thmc.Stability(distance, zone).",
           std::string(kStateArgs) + " normalisation: 'published' (eq. 22 as printed, default), 'exact' or "
-                                    "'geometric' (PHYSICS.md 6).")
+                                    "'geometric' (docs/physics.md 6).")
           .c_str(),
       py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = "published");
   m.def(
@@ -148,7 +148,7 @@ void init_hydrate(py::module_& m) {
       doc("Stability distance L(T, P, w) [-] (eqs. 21/22): distance of the state point from the equilibrium "
           "curve in (T0/T, ln(P/P0)); 0 outside the stability field.",
           std::string(kStateArgs) + " P in Pa. normalisation: 'published' (eq. 22 as printed, default) or "
-                                    "'geometric' (true distance), or 'exact' (eq. 21 unrounded); PHYSICS.md 6.")
+                                    "'geometric' (true distance), or 'exact' (eq. 21 unrounded); docs/physics.md 6.")
           .c_str(),
       py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = "published");
 
@@ -245,7 +245,7 @@ void init_hydrate(py::module_& m) {
 
   // ---- Weibull size effect (eq. 24) ----
   m.def("reference_cylinder_volume", [] { return thmc::reference_cylinder_volume<double>(); },
-        "Volume of the laboratory reference cylinder, 50 mm diameter x 75 mm height [m^3] (eq. 24, PHYSICS.md 8).");
+        "Volume of the laboratory reference cylinder, 50 mm diameter x 75 mm height [m^3] (eq. 24, docs/physics.md 8).");
   m.def(
       "weibull_strength_ratio",
       [](py::object v_ref, py::object v, py::object m_w) {

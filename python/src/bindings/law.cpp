@@ -1,17 +1,20 @@
 // thmc Python bindings: the contact law (paper eqs. 1-9, Table 2): parameters, the per-contact state
-// as a numpy structured array (dtype from measured member offsets: ContactState is not standard
-// layout), kinematics, the pure single step and the batched step, bond creation, environment
-// updates, stiffness and the critical time step.
-#include <algorithm>
+// as a numpy structured array, kinematics, the pure single step and the batched step, bond creation,
+// environment updates, stiffness and the critical time step. The state's dtype, its checks and its
+// dict form, and the parameters' keywords, attributes and docstrings come from the library's
+// descriptors (descriptors.hpp): no field of the state or parameter is listed here.
+#include <array>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "common.hpp"
+#include "descriptors.hpp"
 #include "enums.hpp"
 #include "thmc/bond/law.hpp"
 #include "thmc/contact/particle.hpp"
 #include "thmc/contact/timestep.hpp"
+#include "thmc/host.hpp"
 
 namespace thmc_py {
 
@@ -21,81 +24,31 @@ using Vec = thmc::Vec3<double>;
 using Params = thmc::ContactParameters<double>;
 using Particle = thmc::ParticleParameters<double>;
 using Kinematics = thmc::PairKinematics<double>;
-static_assert(sizeof(Vec) == 3 * sizeof(double), "Vec3<double> must be three packed doubles");
 static_assert(std::is_trivially_copyable_v<Kinematics>, "PairKinematics must be a plain value");
-
-py::dtype vec3_dtype() {
-  return py::dtype::from_args(py::make_tuple(py::str("f8"), py::make_tuple(3)));
-}
-
-/// Named fields at byte offsets: builds a structured dtype in offset order.
-struct FieldList {
-  struct Field {
-    std::string name;
-    py::object format;
-    ssize offset;
-  };
-  std::vector<Field> fields;
-  void add(const std::string& name, py::object format, ssize offset) { fields.push_back({name, std::move(format), offset}); }
-  py::dtype build(ssize itemsize) {
-    std::sort(fields.begin(), fields.end(), [](const Field& a, const Field& b) { return a.offset < b.offset; });
-    py::list names, formats, offsets;
-    for (const Field& f : fields) {
-      names.append(f.name);
-      formats.append(f.format);
-      offsets.append(f.offset);
-    }
-    return py::dtype(names, formats, offsets, itemsize);
-  }
-};
-
-template <class S, class M>
-ssize offset_in(const S& object, const M& member) {
-  return reinterpret_cast<const char*>(&member) - reinterpret_cast<const char*>(&object);
-}
-
-template <class E>
-py::dtype enum_dtype() {
-  return py::dtype::of<std::underlying_type_t<E>>();
-}
 
 PyObject* kinematics_dtype_ptr = nullptr;
 
 py::dtype kinematics_dtype() { return py::reinterpret_borrow<py::dtype>(kinematics_dtype_ptr); }
 
+// PairKinematics has no field descriptors in the library: its members are listed here.
 void build_kinematics_dtype() {
   Kinematics k{};
-  FieldList f;
-  f.add("position_i", vec3_dtype(), offset_in(k, k.position_i));
-  f.add("position_j", vec3_dtype(), offset_in(k, k.position_j));
-  f.add("velocity_i", vec3_dtype(), offset_in(k, k.velocity_i));
-  f.add("velocity_j", vec3_dtype(), offset_in(k, k.velocity_j));
-  f.add("angular_velocity_i", vec3_dtype(), offset_in(k, k.angular_velocity_i));
-  f.add("angular_velocity_j", vec3_dtype(), offset_in(k, k.angular_velocity_j));
-  f.add("radius_i", py::dtype::of<double>(), offset_in(k, k.radius_i));
-  f.add("radius_j", py::dtype::of<double>(), offset_in(k, k.radius_j));
-  kinematics_dtype_ptr = f.build(sizeof(Kinematics)).release().ptr();
-}
-
-/// Valid kinematics: finite vectors, radii > 0, distinct centres.
-void require_kinematics(const Kinematics& k) {
-  const auto finite = [](const char* name, const Vec& v) {
-    thmc::detail::require_finite(name, v.x, "");
-    thmc::detail::require_finite(name, v.y, "");
-    thmc::detail::require_finite(name, v.z, "");
+  DtypeBuilder f;
+  const auto vec = [&](const char* name, const Vec& v) {
+    f.add(name, vec3_dtype(), offset_in(k, v), ssize(sizeof v), ssize(alignof(Vec)));
   };
-  finite("kinematics.position_i", k.position_i);
-  finite("kinematics.position_j", k.position_j);
-  finite("kinematics.velocity_i", k.velocity_i);
-  finite("kinematics.velocity_j", k.velocity_j);
-  finite("kinematics.angular_velocity_i", k.angular_velocity_i);
-  finite("kinematics.angular_velocity_j", k.angular_velocity_j);
-  thmc::detail::require_positive("kinematics.radius_i", k.radius_i, "m");
-  thmc::detail::require_positive("kinematics.radius_j", k.radius_j, "m");
-  const Vec d = k.position_j - k.position_i;
-  const double distance = thmc::norm(d);
-  if (!(distance > 0))
-    thmc::detail::throw_invalid("centre distance |position_j - position_i|", distance, "m", "must be > 0");
+  const auto real = [&](const char* name, const double& v) {
+    f.add(name, py::dtype::of<double>(), offset_in(k, v), ssize(sizeof v), ssize(alignof(double)));
+  };
+  vec("position_i", k.position_i);
+  vec("position_j", k.position_j);
+  vec("velocity_i", k.velocity_i);
+  vec("velocity_j", k.velocity_j);
+  vec("angular_velocity_i", k.angular_velocity_i);
+  vec("angular_velocity_j", k.angular_velocity_j);
+  real("radius_i", k.radius_i);
+  real("radius_j", k.radius_j);
+  kinematics_dtype_ptr = f.build(sizeof(Kinematics)).release().ptr();
 }
 
 Vec vector_attr(py::handle obj, const char* attr, const char* name, bool optional) {
@@ -137,12 +90,6 @@ py::array kinematics_array(py::handle obj) {
 
 // ---- models ----------------------------------------------------------------------------------
 
-struct RealField {
-  ssize offset;
-  int count;
-  std::string name;
-};
-
 template <unsigned F>
 struct ModelName;
 template <>
@@ -165,70 +112,25 @@ struct Model {
   using State = typename M::State;
   static constexpr const char* name = ModelName<F>::value;
   static inline PyObject* dtype_ptr = nullptr;
-  static inline std::vector<RealField>* reals = nullptr;
 
   static py::dtype dtype() { return py::reinterpret_borrow<py::dtype>(dtype_ptr); }
 
+  /// The dtype from the state's field descriptors (thmc::for_each_field) at measured offsets; the
+  /// bond.* fields form the nested dtype "bond".
   static void build() {
-    State s{};
-    FieldList f;
-    reals = new std::vector<RealField>();  // never destroyed: outlives the interpreter
-    const auto vec = [&](const char* n, const Vec& v) {
-      f.add(n, vec3_dtype(), offset_in(s, v));
-      reals->push_back({offset_in(s, v), 3, std::string("state.") + n});
-    };
-    const auto real = [&](const char* n, const double& v) {
-      f.add(n, py::dtype::of<double>(), offset_in(s, v));
-      reals->push_back({offset_in(s, v), 1, std::string("state.") + n});
-    };
-    vec("normal", s.normal);
-    vec("particle_shear_force", s.particle_shear_force);
-    if constexpr (M::has_rolling) vec("particle_rolling_moment", s.particle_rolling_moment);
-    if constexpr (M::has_twisting) real("particle_twisting_moment", s.particle_twisting_moment);
+    py::dtype dt = state_dtype_of<State>();
     if constexpr (M::has_bond) {
-      const thmc::BondProperties<double>& b = s.bond;
-      FieldList bf;
-      const auto bond_real = [&](const char* n, const double& v) {
-        bf.add(n, py::dtype::of<double>(), offset_in(b, v));
-        reals->push_back({offset_in(s, v), 1, std::string("state.bond.") + n});
-      };
-      bond_real("normal_stiffness", b.normal_stiffness);
-      bond_real("rolling_stiffness", b.rolling_stiffness);
-      bond_real("tensile_resistance", b.tensile_resistance);
-      bond_real("compressive_resistance", b.compressive_resistance);
-      bond_real("bond_radius", b.bond_radius);
-      f.add("bond", bf.build(sizeof(thmc::BondProperties<double>)), offset_in(s, b));
-      real("bond_normal_force", s.bond_normal_force);
-      vec("bond_shear_force", s.bond_shear_force);
-      f.add("breakage_step", py::dtype::of<std::int64_t>(), offset_in(s, s.breakage_step));
-      f.add("bond_status", enum_dtype<thmc::BondStatus>(), offset_in(s, s.bond_status));
-      f.add("failure_side", enum_dtype<thmc::FailureSide>(), offset_in(s, s.failure_side));
-      f.add("failure_term", enum_dtype<thmc::FailureTerm>(), offset_in(s, s.failure_term));
-      if constexpr (M::has_rolling) vec("bond_rolling_moment", s.bond_rolling_moment);
-      if constexpr (M::has_twisting) real("bond_twisting_moment", s.bond_twisting_moment);
+      const py::tuple bond = dt.attr("fields")["bond"];
+      if (py::reinterpret_borrow<py::dtype>(bond[0]).itemsize() != ssize(sizeof(thmc::BondProperties<double>)))
+        throw std::logic_error("thmc_py: the state's bond.* fields do not span BondProperties");
     }
-    if constexpr (M::has_environment_updates) real("bond_youngs_modulus", s.bond_youngs_modulus);
-    dtype_ptr = f.build(sizeof(State)).release().ptr();
+    dtype_ptr = dt.release().ptr();
   }
 
   static State read(const char* p) noexcept {
     State s;
     std::memcpy(static_cast<void*>(&s), p, sizeof s);
     return s;
-  }
-
-  /// Every real field finite, the enums in range.
-  static void require_state(const State& s) {
-    const char* base = reinterpret_cast<const char*>(&s);
-    for (const RealField& f : *reals)
-      for (int c = 0; c < f.count; ++c) thmc::detail::require_finite(f.name.c_str(), load(base + f.offset + 8 * c), "");
-    if constexpr (M::has_bond) {
-      const int status = static_cast<int>(s.bond_status);
-      if (status < 0 || status > 2) thmc::detail::throw_invalid("state.bond_status", status, "", "must be 0, 1 or 2");
-      const int side = static_cast<int>(s.failure_side), term = static_cast<int>(s.failure_term);
-      if (side < 0 || side > 1) thmc::detail::throw_invalid("state.failure_side", side, "", "must be 0 or 1");
-      if (term < 0 || term > 3) thmc::detail::throw_invalid("state.failure_term", term, "", "must be 0 to 3");
-    }
   }
 
   static py::array new_states(const std::vector<ssize>& shape) { return py::array(dtype(), shape); }
@@ -258,8 +160,8 @@ struct Model {
       const State s = read(p[0]);
       Kinematics k;
       std::memcpy(&k, p[1], sizeof k);
-      require_state(s);
-      require_kinematics(k);
+      check_state(s);
+      thmc::validate(k);
       const typename M::StepResult r = M::step(params, s, k, dt, step_index);
       std::memcpy(o + i * ssize(sizeof(State)), static_cast<const void*>(&r.state), sizeof(State));
       const Vec v[4] = {r.forces.force_i, r.forces.bond_force_i, r.forces.torque_i, r.forces.torque_j};
@@ -276,32 +178,35 @@ struct Model {
     if constexpr (!M::has_bond) {
       throw py::type_error(std::string("thmc: create_bond needs a model with the bond feature, not '") + name + "'");
     } else {
-      const char* const fields[5] = {"normal_stiffness", "rolling_stiffness", "tensile_resistance",
-                                     "compressive_resistance", "bond_radius"};
-      for (const char* field : fields)
-        if (!py::hasattr(properties, field))
-          throw py::type_error(std::string("thmc: properties must be a thmc.BondProperties (has no ") + field + ")");
-      const Broadcast<7> b(
-          {std::move(states), real_array(properties.attr(fields[0]), "properties.normal_stiffness"),
-           real_array(properties.attr(fields[1]), "properties.rolling_stiffness"),
-           real_array(properties.attr(fields[2]), "properties.tensile_resistance"),
-           real_array(properties.attr(fields[3]), "properties.compressive_resistance"),
-           real_array(properties.attr(fields[4]), "properties.bond_radius"),
-           real_array(youngs_modulus, "youngs_modulus")},
-          {"state", "properties.normal_stiffness", "properties.rolling_stiffness", "properties.tensile_resistance",
-           "properties.compressive_resistance", "properties.bond_radius", "youngs_modulus"});
+      // The state's bond group field by field (bond_property_fields: from the descriptors).
+      constexpr std::size_t K = kBondPropertyCount;
+      const std::vector<BondPropertyField>& fields = bond_property_fields();
+      for (const BondPropertyField& f : fields)
+        if (!py::hasattr(properties, f.name.c_str()))
+          throw py::type_error("thmc: properties must be a thmc.BondProperties (has no " + f.name + ")");
+      std::array<py::array, K + 2> operands;
+      std::array<const char*, K + 2> names{};
+      operands[0] = std::move(states);
+      names[0] = "state";
+      for (std::size_t k = 0; k < K; ++k) {
+        names[k + 1] = fields[k].argument.c_str();
+        operands[k + 1] = real_array(properties.attr(fields[k].name.c_str()), names[k + 1]);
+      }
+      operands[K + 1] = real_array(youngs_modulus, "youngs_modulus");
+      names[K + 1] = "youngs_modulus";
+      const Broadcast<K + 2> b(std::move(operands), names);
       py::array out = new_states(b.shape());
       char* o = static_cast<char*>(out.mutable_data());
-      b.run([&](ssize i, const std::array<const char*, 7>& p) {
+      b.run([&](ssize i, const std::array<const char*, K + 2>& p) {
         const State s = read(p[0]);
-        require_state(s);
-        thmc::BondProperties<double> bp{load(p[1]), load(p[2]), load(p[3]), load(p[4]), load(p[5])};
-        thmc::detail::require_non_negative("properties.normal_stiffness", bp.normal_stiffness, "N/m");
-        thmc::detail::require_non_negative("properties.rolling_stiffness", bp.rolling_stiffness, "N m/rad");
-        thmc::detail::require_non_negative("properties.tensile_resistance", bp.tensile_resistance, "N");
-        thmc::detail::require_non_negative("properties.compressive_resistance", bp.compressive_resistance, "N");
-        thmc::detail::require_non_negative("properties.bond_radius", bp.bond_radius, "m");
-        const double E = load(p[6]);
+        check_state(s);
+        thmc::BondProperties<double> bp{};
+        for (std::size_t k = 0; k < K; ++k) {
+          const double x = load(p[k + 1]);
+          thmc::detail::require_non_negative(fields[k].argument.c_str(), x, fields[k].unit.c_str());
+          std::memcpy(reinterpret_cast<char*>(&bp) + fields[k].offset, &x, sizeof x);
+        }
+        const double E = load(p[K + 1]);
         if constexpr (M::has_environment_updates)
           thmc::detail::require_positive("youngs_modulus", E, "Pa");
         else
@@ -330,7 +235,7 @@ struct Model {
       char* o = static_cast<char*>(out.mutable_data());
       b.run([&](ssize i, const std::array<const char*, 4>& p) {
         const State s = read(p[0]);
-        require_state(s);
+        check_state(s);
         thmc::HydrateProperties<double> h{};
         h.youngs_modulus = load(p[1]);
         h.compressive_strength = load(p[2]);
@@ -351,7 +256,7 @@ struct Model {
     bool* o = out.mutable_data();
     b.run([&](ssize i, const std::array<const char*, 1>& p) {
       const State s = read(p[0]);
-      require_state(s);
+      check_state(s);
       o[i] = M::bonded(s);
     });
     return finish(out, b.scalar());
@@ -370,7 +275,7 @@ struct Model {
     }
     b.run([&](ssize i, const std::array<const char*, 4>& p) {
       const State s = read(p[0]);
-      require_state(s);
+      check_state(s);
       const double r_i = load(p[1]), r_j = load(p[2]), g = load(p[3]);
       thmc::detail::require_positive("radius_i", r_i, "m");
       thmc::detail::require_positive("radius_j", r_j, "m");
@@ -442,86 +347,56 @@ py::array reshaped(const py::array& a, const std::vector<ssize>& shape) {
 
 std::vector<ssize> shape_vector(const py::array& a) { return std::vector<ssize>(a.shape(), a.shape() + a.ndim()); }
 
-std::string particle_repr(const Particle& p) {
-  return "ParticleParameters(youngs_modulus=" + number(p.youngs_modulus) + ", stiffness_ratio=" +
-         number(p.stiffness_ratio) + ", rolling_coefficient=" + number(p.rolling_coefficient) +
-         ", crushing_coefficient=" + number(p.crushing_coefficient) + ", friction=" + number(p.friction) + ")";
-}
+std::string particle_repr(const Particle& p) { return "ParticleParameters(" + parameter_values_repr(p) + ")"; }
 
 std::string params_repr(const Params& p) {
-  return "ContactParameters(particle=" + particle_repr(p.particle) +
-         ", bond_poisson_ratio=" + number(p.bond_poisson_ratio) + ")";
+  return "ContactParameters(particle=" + particle_repr(p.particle) + ", " + parameter_values_repr(p) + ")";
+}
+
+/// ContactParameters(particle, <the entries of its table>): validated.
+template <std::size_t... I>
+void def_contact_init(py::class_<Params>& c, std::index_sequence<I...> seq) {
+  c.def(py::init([seq](const Particle& particle, real_argument<I>... v) {
+          Params p;
+          p.particle = particle;
+          assign_parameters(p, seq, v...);
+          thmc::validate(p);
+          return p;
+        }),
+        py::arg("particle") = Particle{}, parameter_argument<Params, I>()...);
+}
+
+/// state_dtype's docstring: each model's fields, from the descriptors.
+std::string state_dtype_doc() {
+  std::string s = std::string("numpy structured dtype of the per-contact state of a model (") + kModels +
+                  "). Fields mirror ContactModel<double, F>::State at its measured C++ offsets, as its field "
+                  "descriptors name them (codes: thmc.BondStatus, thmc.FailureSide, thmc.FailureTerm).";
+  std::vector<std::pair<std::string, std::string>> before;
+  std::string before_name;
+  const auto add = [&](auto mo) {
+    using Mo = decltype(mo);
+    const auto fields = state_field_docs<typename Mo::State>();
+    std::vector<std::pair<std::string, std::string>> added;
+    for (const auto& f : fields) {
+      bool seen = false;
+      for (const auto& g : before) seen = seen || g.first == f.first;
+      if (!seen) added.push_back(f);
+    }
+    s += std::string(before.empty() ? " " : "; ") + "'" + Mo::name + "': " +
+         (before.empty() ? "" : "the fields of '" + before_name + "' and ") + fields_text(added);
+    before = fields;
+    before_name = Mo::name;
+  };
+  add(ParticleOnly{});
+  add(Full{});
+  add(All{});
+  return s + ".";
 }
 
 }  // namespace
 
-// ---- testing hooks (thmc._core._testing): C++ member access, for the dtype round-trip tests ----
-
-namespace law_testing {
-
-template <class Mo>
-py::dict fields(const typename Mo::State& s) {
-  using M = typename Mo::M;
-  py::dict d;
-  const auto vec = [](const Vec& v) { return py::make_tuple(v.x, v.y, v.z); };
-  d["normal"] = vec(s.normal);
-  d["particle_shear_force"] = vec(s.particle_shear_force);
-  if constexpr (M::has_rolling) d["particle_rolling_moment"] = vec(s.particle_rolling_moment);
-  if constexpr (M::has_twisting) d["particle_twisting_moment"] = s.particle_twisting_moment;
-  if constexpr (M::has_bond) {
-    py::dict b;
-    b["normal_stiffness"] = s.bond.normal_stiffness;
-    b["rolling_stiffness"] = s.bond.rolling_stiffness;
-    b["tensile_resistance"] = s.bond.tensile_resistance;
-    b["compressive_resistance"] = s.bond.compressive_resistance;
-    b["bond_radius"] = s.bond.bond_radius;
-    d["bond"] = b;
-    d["bond_normal_force"] = s.bond_normal_force;
-    d["bond_shear_force"] = vec(s.bond_shear_force);
-    d["breakage_step"] = s.breakage_step;
-    d["bond_status"] = static_cast<int>(s.bond_status);
-    d["failure_side"] = static_cast<int>(s.failure_side);
-    d["failure_term"] = static_cast<int>(s.failure_term);
-    if constexpr (M::has_rolling) d["bond_rolling_moment"] = vec(s.bond_rolling_moment);
-    if constexpr (M::has_twisting) d["bond_twisting_moment"] = s.bond_twisting_moment;
-  }
-  if constexpr (M::has_environment_updates) d["bond_youngs_modulus"] = s.bond_youngs_modulus;
-  return d;
-}
-
-template <class Mo>
-typename Mo::State from_fields(const py::dict& d) {
-  using M = typename Mo::M;
-  typename Mo::State s{};
-  const auto vec = [](py::handle h) {
-    const py::tuple t = py::reinterpret_borrow<py::object>(h).cast<py::tuple>();
-    return Vec{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()};
-  };
-  s.normal = vec(d["normal"]);
-  s.particle_shear_force = vec(d["particle_shear_force"]);
-  if constexpr (M::has_rolling) s.particle_rolling_moment = vec(d["particle_rolling_moment"]);
-  if constexpr (M::has_twisting) s.particle_twisting_moment = d["particle_twisting_moment"].cast<double>();
-  if constexpr (M::has_bond) {
-    const py::dict b = d["bond"].cast<py::dict>();
-    s.bond.normal_stiffness = b["normal_stiffness"].cast<double>();
-    s.bond.rolling_stiffness = b["rolling_stiffness"].cast<double>();
-    s.bond.tensile_resistance = b["tensile_resistance"].cast<double>();
-    s.bond.compressive_resistance = b["compressive_resistance"].cast<double>();
-    s.bond.bond_radius = b["bond_radius"].cast<double>();
-    s.bond_normal_force = d["bond_normal_force"].cast<double>();
-    s.bond_shear_force = vec(d["bond_shear_force"]);
-    s.breakage_step = d["breakage_step"].cast<std::int64_t>();
-    s.bond_status = static_cast<thmc::BondStatus>(d["bond_status"].cast<int>());
-    s.failure_side = static_cast<thmc::FailureSide>(d["failure_side"].cast<int>());
-    s.failure_term = static_cast<thmc::FailureTerm>(d["failure_term"].cast<int>());
-    if constexpr (M::has_rolling) s.bond_rolling_moment = vec(d["bond_rolling_moment"]);
-    if constexpr (M::has_twisting) s.bond_twisting_moment = d["bond_twisting_moment"].cast<double>();
-  }
-  if constexpr (M::has_environment_updates) s.bond_youngs_modulus = d["bond_youngs_modulus"].cast<double>();
-  return s;
-}
-
-}  // namespace law_testing
+// ---- testing hooks (thmc._core._testing): states as dicts, each field read and written in C++ through
+// its reference from the field descriptors (not through the dtype), for the dtype round-trip tests ----
 
 void init_law_testing(py::module_& t) {
   t.def(
@@ -531,22 +406,22 @@ void init_law_testing(py::module_& t) {
           using Mo = decltype(model);
           if (a.size() != 1) throw py::value_error("state_fields: one state");
           const py::array c = py::array::ensure(a, py::array::c_style);
-          return law_testing::fields<Mo>(Mo::read(static_cast<const char*>(c.data())));
+          return state_to_dict(Mo::read(static_cast<const char*>(c.data())));
         });
       },
-      "The fields of one state read in C++ by member name (dict; bond as a nested dict).");
+      "The fields of one state read in C++ through the field descriptors (dict; bond as a nested dict).");
   t.def(
       "state_from_fields",
       [](py::object model, py::dict d) {
         return with_model_name(model, [&](auto mo) {
           using Mo = decltype(mo);
-          const typename Mo::State s = law_testing::from_fields<Mo>(d);
+          const typename Mo::State s = state_from_dict<typename Mo::State>(d);
           py::array out = Mo::new_states({});
           std::memcpy(out.mutable_data(), static_cast<const void*>(&s), sizeof s);
           return out;
         });
       },
-      "A 0-d state written in C++ by member name from a dict like state_fields' result.");
+      "A 0-d state written in C++ through the field descriptors from a dict like state_fields' result.");
   t.def(
       "state_size",
       [](py::object model) { return with_model_name(model, [](auto mo) { return sizeof(typename decltype(mo)::State); }); },
@@ -562,82 +437,46 @@ void init_law(py::module_& m) {
   m.attr("kinematics_dtype") = kinematics_dtype();
 
   // ---- parameters ----
-  py::class_<Particle>(m, "ParticleParameters",
-                       "Material parameters of the grains, the particle part of the contact law (Table 2 top, "
-                       "Jiang et al. 2015); defaults from the paper's Table 3.")
-      .def(py::init([](double E, double xi, double beta, double zeta, double mu) {
-             Particle p;
-             p.youngs_modulus = E;
-             p.stiffness_ratio = xi;
-             p.rolling_coefficient = beta;
-             p.crushing_coefficient = zeta;
-             p.friction = mu;
-             thmc::validate(p);
-             return p;
-           }),
-           py::arg("youngs_modulus") = Particle{}.youngs_modulus, py::arg("stiffness_ratio") = Particle{}.stiffness_ratio,
-           py::arg("rolling_coefficient") = Particle{}.rolling_coefficient,
-           py::arg("crushing_coefficient") = Particle{}.crushing_coefficient, py::arg("friction") = Particle{}.friction)
-      .def_readwrite("youngs_modulus", &Particle::youngs_modulus, "E_p [Pa] > 0: K_np = 2 E_p R (paper 7e8)")
-      .def_readwrite("stiffness_ratio", &Particle::stiffness_ratio, "xi = K_np / K_sp [-] > 0 (paper 5)")
-      .def_readwrite("rolling_coefficient", &Particle::rolling_coefficient,
-                     "beta [-] > 0: contact-area radius R_c = beta R (paper 0.25)")
-      .def_readwrite("crushing_coefficient", &Particle::crushing_coefficient,
-                     "zeta_c [-] >= 0: rolling cap 0.25 zeta_c F_n R_c (paper 4 = no crushing)")
-      .def_readwrite("friction", &Particle::friction, "mu [-] >= 0: sliding cap mu F_n (paper 0.5)")
-      .def("validate", [](const Particle& p) { thmc::validate(p); }, "Raises thmc.InvalidArgument naming the field.")
-      .def("__repr__", &particle_repr)
-      .def(py::pickle(
-          [](const Particle& p) {
-            return py::make_tuple(p.youngs_modulus, p.stiffness_ratio, p.rolling_coefficient, p.crushing_coefficient,
-                                  p.friction);
-          },
-          [](const py::tuple& t) {
-            Particle p;
-            p.youngs_modulus = t[0].cast<double>();
-            p.stiffness_ratio = t[1].cast<double>();
-            p.rolling_coefficient = t[2].cast<double>();
-            p.crushing_coefficient = t[3].cast<double>();
-            p.friction = t[4].cast<double>();
-            return p;
-          }));
-  py::class_<Params>(m, "ContactParameters",
-                     "Run-constant parameters of the contact law: the particle part and the bond Poisson ratio "
-                     "(paper Table 3 defaults). Validated at every step call.")
-      .def(py::init([](const Particle& particle, double nu_b) {
-             Params p;
-             p.particle = particle;
-             p.bond_poisson_ratio = nu_b;
-             thmc::validate(p);
-             return p;
-           }),
-           py::arg("particle") = Particle{}, py::arg("bond_poisson_ratio") = Params{}.bond_poisson_ratio)
-      .def_readwrite("particle", &Params::particle, "thmc.ParticleParameters of the grains")
-      .def_readwrite("bond_poisson_ratio", &Params::bond_poisson_ratio,
-                     "nu_b [-] in (-1, 0.5]: K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)")
-      .def("validate", [](const Params& p) { thmc::validate(p); }, "Raises thmc.InvalidArgument naming the field.")
+  py::class_<Particle> particle(
+      m, "ParticleParameters",
+      (std::string("Material parameters of the grains, the particle part of the contact law (Table 2 top, Jiang et "
+                   "al. 2015); defaults from the paper's Table 3. Validated on construction and at every step "
+                   "call; messages name particle.<field>.\n\nFields:") +
+       parameter_list_doc<Particle>())
+          .c_str());
+  def_parameter_init(particle, std::make_index_sequence<kParameterCount<Particle>>{});
+  def_parameter_attributes(particle);
+  def_parameter_methods(particle, "ParticleParameters", "Raises thmc.InvalidArgument naming the field.", false);
+  py::class_<Params> contact(
+      m, "ContactParameters",
+      (std::string("Run-constant parameters of the contact law: the particle part and the bond Poisson ratio "
+                   "(paper Table 3 defaults). Validated at every step call.\n\nFields:\n  particle: "
+                   "thmc.ParticleParameters of the grains") +
+       parameter_list_doc<Params>())
+          .c_str());
+  def_contact_init(contact, std::make_index_sequence<kParameterCount<Params>>{});
+  contact.def_readwrite("particle", &Params::particle, "thmc.ParticleParameters of the grains");
+  def_parameter_attributes(contact);
+  contact.def("validate", [](const Params& p) { thmc::validate(p); }, "Raises thmc.InvalidArgument naming the field.")
       .def("__repr__", &params_repr)
       .def(py::pickle(
-          [](const Params& p) { return py::make_tuple(py::cast(p.particle), p.bond_poisson_ratio); },
+          [](const Params& p) {
+            py::list values = parameter_values(p);
+            values.insert(0, py::cast(p.particle));
+            return py::tuple(values);
+          },
           [](const py::tuple& t) {
+            if (t.size() < 1) throw py::value_error("thmc: pickled parameters of the wrong size");
             Params p;
             p.particle = t[0].cast<Particle>();
-            p.bond_poisson_ratio = t[1].cast<double>();
+            set_parameter_values(p, t, 1);
             return p;
           }));
 
   // ---- states ----
   m.def(
       "state_dtype", [](py::object model) { return with_model_name(model, [](auto mo) { return decltype(mo)::dtype(); }); },
-      (std::string("numpy structured dtype of the per-contact state of a model (") + kModels +
-       "). Fields mirror ContactModel<double, F>::State at its measured C++ offsets: normal [-], "
-       "particle_shear_force [N], particle_rolling_moment [N m], particle_twisting_moment [N m], bond "
-       "(normal_stiffness [N/m], rolling_stiffness [N m/rad], tensile_resistance [N], compressive_resistance [N], "
-       "bond_radius [m]), bond_normal_force [N], bond_shear_force [N], breakage_step, bond_status "
-       "(thmc.BondStatus code), failure_side, failure_term, bond_rolling_moment [N m], bond_twisting_moment [N m], "
-       "bond_youngs_modulus [Pa] ('all' only).")
-          .c_str(),
-      py::arg("model") = "full");
+      state_dtype_doc().c_str(), py::arg("model") = "full");
   m.def(
       "contact_state",
       [](py::object model, py::object shape) {

@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "common.hpp"
+#include "descriptors.hpp"
 #include "enums.hpp"
 #include "thmc/config.hpp"
 
@@ -136,7 +137,7 @@ void init_results(py::module_& m) {
                     {"equivalent_diameter", "D_b = 4 r1 r2 / (r1 + r2) [m]"},
                     {"slenderness", "m = g / w_MH [-]"},
                     {"diameter_ratio", "n = D_b / w_MH [-]"}});
-  make_result_type(m, "BondStiffness", "The four bond stiffnesses (Table 2 bottom, PHYSICS.md section 4).",
+  make_result_type(m, "BondStiffness", "The four bond stiffnesses (Table 2 bottom, docs/physics.md section 4).",
                    {{"kn", "K_nb, normal [N/m]"},
                     {"ks", "K_sb = K_nb / (2 (1 + nu_b)), shear [N/m]"},
                     {"kr", "K_rb, rolling [N m/rad]"},
@@ -164,12 +165,15 @@ void init_results(py::module_& m) {
                     {"saturation_below", "S_MH at lambda_below [-]"},
                     {"lambda_above", "smallest evaluated lambda with S_MH > target [-]"},
                     {"saturation_above", "S_MH at lambda_above [-]"}});
-  make_result_type(m, "BondProperties", "Per-bond constants used every step by the contact law.",
-                   {{"normal_stiffness", "K_nb [N/m]"},
-                    {"rolling_stiffness", "K_rb [N m/rad]"},
-                    {"tensile_resistance", "R_nt = sigma_t A_b [N]"},
-                    {"compressive_resistance", "R_nc = sigma_c A_b [N]"},
-                    {"bond_radius", "R_b [m]"}});
+  {
+    // The fields of the state's bond group (thmc::BondProperties), from the field descriptors.
+    std::vector<std::string> docs;
+    for (const BondPropertyField& f : bond_property_fields()) docs.push_back(f.meaning + " [" + f.unit + "]");
+    std::vector<std::pair<const char*, const char*>> fields;
+    for (std::size_t k = 0; k < docs.size(); ++k)
+      fields.emplace_back(bond_property_fields()[k].name.c_str(), docs[k].c_str());
+    make_result_type(m, "BondProperties", "Per-bond constants used every step by the contact law.", fields);
+  }
   make_result_type(m, "ParticleStiffness", "Particle-part stiffnesses (Table 2 top, Jiang et al. 2015).",
                    {{"normal", "K_np = 2 E_p R [N/m]"},
                     {"shear", "K_sp = K_np / xi [N/m]"},
