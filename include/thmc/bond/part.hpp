@@ -33,7 +33,7 @@ struct BondCore {
   BondProperties<Real> bond;
   Real bond_normal_force;            ///< F_n,b (N), compression > 0
   Vec3<Real> bond_shear_force;       ///< F_s,b on i (N)
-  std::int64_t breakage_step;        ///< step at which the bond broke (-1 while intact or unbonded)
+  std::int64_t breakage_step;        ///< step at which the bond broke (-1 once created and intact, 0 if never bonded)
   BondStatus bond_status;
   FailureSide failure_side;          ///< valid when broken
   FailureTerm failure_term;          ///< valid when broken
@@ -70,7 +70,7 @@ struct HydrateBond {
       constant("bond.bond_radius", "m", "R_b", s.bond.bond_radius);
       constant("bond_normal_force", "N", "F_n,b, compression > 0", s.bond_normal_force);
       visit(FieldInfo{"bond_shear_force", "N", Mirror::negate, "F_s,b on i"}, s.bond_shear_force);
-      constant("breakage_step", "", "step at which the bond broke (-1 while intact or unbonded)", s.breakage_step);
+      constant("breakage_step", "", "step at which the bond broke (-1 while intact, 0 if never bonded)", s.breakage_step);
       visit(FieldInfo{"bond_status", "", Mirror::keep, "0 none, 1 intact, 2 broken", 3}, s.bond_status);
       visit(FieldInfo{"failure_side", "", Mirror::keep, "0 tension, 1 compression (valid when broken)", 2},
             s.failure_side);
