@@ -109,13 +109,9 @@ struct HertzMindlinParticle {
   template <class Params>
   THMC_HD static void add_stiffness(const Params& params, const State&, Real radius_i, Real radius_j, Real gap,
                                     ContactStiffness<Real>& k) noexcept {
-    if (gap < Real(0)) {
-      const ParticleStiffness<Real> p = hertz_mindlin_contact(params.particle, radius_i, radius_j, -gap).stiffness;
-      k.normal += p.normal;
-      k.shear += p.shear;
-      if constexpr (Rolling) k.rolling += p.rolling;
-      if constexpr (Twisting) k.twisting += p.twisting;
-    }
+    if (gap < Real(0))
+      detail::add_particle_stiffness<Rolling, Twisting>(
+          hertz_mindlin_contact(params.particle, radius_i, radius_j, -gap).stiffness, k);
   }
 };
 

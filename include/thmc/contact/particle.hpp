@@ -153,6 +153,15 @@ THMC_HD inline void step_particle_sliders(const Params& p, const ParticleSlice<R
   }
 }
 
+/// Adds the particle part's stiffnesses p (those compiled in) to the contact's k.
+template <bool Rolling, bool Twisting, class Real>
+THMC_HD inline void add_particle_stiffness(const ParticleStiffness<Real>& p, ContactStiffness<Real>& k) noexcept {
+  k.normal += p.normal;
+  k.shear += p.shear;
+  if constexpr (Rolling) k.rolling += p.rolling;
+  if constexpr (Twisting) k.twisting += p.twisting;
+}
+
 /// Separated spheres: the particle part carries no force and forgets its history.
 template <class Real, bool Rolling, bool Twisting>
 THMC_HD inline void reset_particle_sliders(ParticleSlice<Real, Rolling, Twisting>& s) noexcept {
@@ -186,13 +195,8 @@ struct LinearParticle {
   template <class Params>
   THMC_HD static void add_stiffness(const Params& params, const State&, Real radius_i, Real radius_j, Real gap,
                                     ContactStiffness<Real>& k) noexcept {
-    if (gap < Real(0)) {
-      const ParticleStiffness<Real> p = particle_stiffness(params.particle, radius_i, radius_j);
-      k.normal += p.normal;
-      k.shear += p.shear;
-      if constexpr (Rolling) k.rolling += p.rolling;
-      if constexpr (Twisting) k.twisting += p.twisting;
-    }
+    if (gap < Real(0))
+      detail::add_particle_stiffness<Rolling, Twisting>(particle_stiffness(params.particle, radius_i, radius_j), k);
   }
 };
 
