@@ -111,6 +111,26 @@ struct Measured {
 /// the reverse.
 double crossing(double t0, double dt, double g0, double g1) { return t0 + dt * g0 / (g0 - g1); }
 
+/// Follows the gap sample by sample and records the interpolated entry and exit times in `out`.
+class ContactClock {
+ public:
+  explicit ContactClock(double first_gap) : previous_gap_(first_gap) {}
+  void sample(double t, double dt, double gap, Measured& out) {
+    if (!in_contact_ && gap < 0) {
+      in_contact_ = true;
+      out.entry_time = crossing(t - dt, dt, previous_gap_, gap);
+    } else if (in_contact_ && gap >= 0) {
+      out.exit_time = crossing(t - dt, dt, previous_gap_, gap);
+      out.separated = true;
+    }
+    previous_gap_ = gap;
+  }
+
+ private:
+  double previous_gap_;
+  bool in_contact_ = false;
+};
+
 /// Test 1: two identical spheres, i at the origin moving +x at v0, j moving -x at v0.
 template <class Model>
 Measured pair_impact(const typename Model::Parameters& p, double r, double v0, double dt, double phase = 0.3) {
@@ -119,21 +139,12 @@ Measured pair_impact(const typename Model::Parameters& p, double r, double v0, d
   V vi{v0, 0, 0}, vj{-v0, 0, 0}, wi{}, wj{};
   typename Model::State s{};
   Measured out;
-  double previous_gap = thmc::norm(xj - xi) - 2 * r;
-  bool in_contact = false;
+  ContactClock clock(thmc::norm(xj - xi) - 2 * r);
   for (int n = 0; n < 1000000; ++n) {
     const V d = xj - xi;
     const double distance = thmc::norm(d);
     const double gap = distance - 2 * r;
-    const double t = n * dt;
-    if (!in_contact && gap < 0) {
-      in_contact = true;
-      out.entry_time = crossing(t - dt, dt, previous_gap, gap);
-    } else if (in_contact && gap >= 0) {
-      out.exit_time = crossing(t - dt, dt, previous_gap, gap);
-      out.separated = true;
-    }
-    previous_gap = gap;
+    clock.sample(n * dt, dt, gap, out);
     const thmc::PairKinematics<double> kin{xi, xj, vi, vj, wi, wj, r, r};
     const auto res = Model::step(p, s, kin, dt, n);
     s = res.state;
@@ -165,19 +176,10 @@ Measured wall_impact(const typename Model::Parameters& p, double r, double vt, d
   V x{0, 0, r + (7 + phase) * vn * dt}, v{vt, 0, -vn}, w{};
   typename Model::State s{};
   Measured out;
-  double previous_gap = x.z - r;
-  bool in_contact = false;
+  ContactClock clock(x.z - r);
   for (int n = 0; n < 1000000; ++n) {
     const double gap = x.z - r;
-    const double t = n * dt;
-    if (!in_contact && gap < 0) {
-      in_contact = true;
-      out.entry_time = crossing(t - dt, dt, previous_gap, gap);
-    } else if (in_contact && gap >= 0) {
-      out.exit_time = crossing(t - dt, dt, previous_gap, gap);
-      out.separated = true;
-    }
-    previous_gap = gap;
+    clock.sample(n * dt, dt, gap, out);
     const auto frame = thmc::plane_contact_frame<double>(x, v, w, r, {0, 0, 0}, {0, 0, 1}, {0, 0, 0});
     const auto res = Model::step(p, s, frame, r, Model::plane_radius(r), dt, n);
     s = res.state;
