@@ -147,45 +147,76 @@ THMC_HD inline ContactFrame<Real> plane_contact_frame(const Vec3<Real>& position
   return f;
 }
 
-/// Checks a state read from outside (a file, Python, another process): every real field finite,
-/// every code in range. Throws thmc::invalid_argument naming "state.<field>".
-template <class State>
-void validate_state(const State& s) {
-  for_each_field(s, [](const FieldInfo& f, const auto& v) {
+namespace detail {
+/// Whether one described field passes validate_state's checks: reals finite, codes in range.
+template <class V>
+bool field_is_valid(const FieldInfo& f, const V& v) noexcept {
+  if constexpr (std::is_floating_point_v<V>) {
+    return std::isfinite(v);
+  } else if constexpr (std::is_enum_v<V>) {
+    const long long code = static_cast<long long>(v);
+    return code >= 0 && code < f.codes;
+  } else if constexpr (std::is_integral_v<V>) {
+    return true;
+  } else {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  }
+}
+
+/// Throws for the first field of `object` that fails field_is_valid, naming it "<prefix><field>".
+template <class Object>
+void throw_for_invalid_field(const Object& object, const char* prefix) {
+  for_each_field(object, [prefix](const FieldInfo& f, const auto& v) {
     using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
-    const auto name = [&] { return std::string("state.") + f.name; };  // built only on failure
+    if (field_is_valid(f, v)) return;
+    const std::string name = std::string(prefix) + f.name;
     if constexpr (std::is_floating_point_v<V>) {
-      if (!std::isfinite(v)) detail::require_finite(name().c_str(), v, f.unit);
+      require_finite(name.c_str(), v, f.unit);
     } else if constexpr (std::is_enum_v<V>) {
       const long long code = static_cast<long long>(v);
-      if (code < 0 || code >= f.codes)
-        detail::throw_invalid(name().c_str(), code, "", "must be a code from 0 to " + std::to_string(f.codes - 1));
+      throw_invalid(name.c_str(), code, "", "must be a code from 0 to " + std::to_string(f.codes - 1));
     } else if constexpr (!std::is_integral_v<V>) {
-      if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) {
-        detail::require_finite(name().c_str(), v.x, f.unit);
-        detail::require_finite(name().c_str(), v.y, f.unit);
-        detail::require_finite(name().c_str(), v.z, f.unit);
-      }
+      require_finite(name.c_str(), v.x, f.unit);
+      require_finite(name.c_str(), v.y, f.unit);
+      require_finite(name.c_str(), v.z, f.unit);
     }
   });
 }
 
-/// Checks kinematics: finite, radii > 0, centres distinct.
+/// Every field of a described struct valid: one walk without building names, so a valid input
+/// costs a few comparisons per field; the names are built only to report a failure.
+template <class Object>
+void require_valid_fields(const Object& object, const char* prefix) {
+  bool valid = true;
+  for_each_field(object, [&valid](const FieldInfo& f, const auto& v) { valid = valid && field_is_valid(f, v); });
+  if (!valid) throw_for_invalid_field(object, prefix);
+}
+}  // namespace detail
+
+/// Checks a state read from outside (a file, Python, another process): every real field finite,
+/// every code in range. Throws thmc::invalid_argument naming "state.<field>".
+template <class State>
+void validate_state(const State& s) {
+  detail::require_valid_fields(s, "state.");
+}
+
+/// Checks kinematics: every field finite, radii > 0, centres distinct. Throws naming
+/// "kinematics.<field>".
 template <class Real>
 void validate(const PairKinematics<Real>& k) {
-  const auto vec = [](const char* name, const Vec3<Real>& v) {
-    detail::require_finite(name, v.x, "");
-    detail::require_finite(name, v.y, "");
-    detail::require_finite(name, v.z, "");
-  };
-  vec("kinematics.position_i", k.position_i);
-  vec("kinematics.position_j", k.position_j);
-  vec("kinematics.velocity_i", k.velocity_i);
-  vec("kinematics.velocity_j", k.velocity_j);
-  vec("kinematics.angular_velocity_i", k.angular_velocity_i);
-  vec("kinematics.angular_velocity_j", k.angular_velocity_j);
-  detail::require_positive("kinematics.radius_i", k.radius_i, "m");
-  detail::require_positive("kinematics.radius_j", k.radius_j, "m");
+  bool valid = k.radius_i > Real(0) && k.radius_j > Real(0);
+  for_each_field(k, [&valid](const FieldInfo& f, const auto& v) { valid = valid && detail::field_is_valid(f, v); });
+  if (!valid)  // report the first bad field, in field order (the radii last, > 0)
+    for_each_field(k, [](const FieldInfo& f, const auto& v) {
+      const std::string name = std::string("kinematics.") + f.name;
+      if constexpr (std::is_floating_point_v<std::remove_cv_t<std::remove_reference_t<decltype(v)>>>) {
+        detail::require_positive(name.c_str(), v, f.unit);
+      } else {
+        detail::require_finite(name.c_str(), v.x, "");
+        detail::require_finite(name.c_str(), v.y, "");
+        detail::require_finite(name.c_str(), v.z, "");
+      }
+    });
   const Real distance = norm(k.position_j - k.position_i);
   if (!(distance > Real(0)))
     detail::throw_invalid("centre distance |position_j - position_i|", distance, "m", "must be > 0");

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "thmc/config.hpp"
+#include "thmc/describe.hpp"
 #include "thmc/math/vec3.hpp"
 
 namespace thmc {
@@ -13,6 +14,18 @@ struct PairKinematics {
   Vec3<Real> velocity_i, velocity_j;
   Vec3<Real> angular_velocity_i, angular_velocity_j;
   Real radius_i, radius_j;
+
+  template <class S, class V>
+  static void visit_fields(S& k, V& visit) {
+    visit(FieldInfo{"position_i", "m", Mirror::keep, "centre of sphere i"}, k.position_i);
+    visit(FieldInfo{"position_j", "m", Mirror::keep, "centre of sphere j"}, k.position_j);
+    visit(FieldInfo{"velocity_i", "m/s", Mirror::keep, "velocity of sphere i"}, k.velocity_i);
+    visit(FieldInfo{"velocity_j", "m/s", Mirror::keep, "velocity of sphere j"}, k.velocity_j);
+    visit(FieldInfo{"angular_velocity_i", "rad/s", Mirror::keep, "angular velocity of sphere i"}, k.angular_velocity_i);
+    visit(FieldInfo{"angular_velocity_j", "rad/s", Mirror::keep, "angular velocity of sphere j"}, k.angular_velocity_j);
+    visit(FieldInfo{"radius_i", "m", Mirror::keep, "radius of sphere i"}, k.radius_i);
+    visit(FieldInfo{"radius_j", "m", Mirror::keep, "radius of sphere j"}, k.radius_j);
+  }
 };
 
 /// Contact frame and relative motion of i with respect to j, evaluated at a common contact point

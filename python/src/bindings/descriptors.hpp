@@ -155,9 +155,10 @@ private:
   ssize begin_ = 0, end_ = 0, align_ = 1;
 };
 
-/// The structured dtype of State: every field of for_each_field at its measured offset.
+/// The structured dtype of a described struct (a state, the kinematics): every field of
+/// for_each_field at its measured offset.
 template <class State>
-py::dtype state_dtype_of() {
+py::dtype fields_dtype_of() {
   const State s{};
   DtypeBuilder b;
   thmc::for_each_field(s, [&](const thmc::FieldInfo& f, const auto& v) {
@@ -165,27 +166,6 @@ py::dtype state_dtype_of() {
     b.add(f.name, field_format<V>(), offset_in(s, v), ssize(sizeof(V)), ssize(alignof(V)));
   });
   return b.build(ssize(sizeof(State)));
-}
-
-/// thmc::validate_state(s), fast while the state is valid: one walk over the fields without building
-/// their names (validate_state builds "state.<field>" for every field), then validate_state itself,
-/// which throws naming the field, when a check fails. The checks are validate_state's: reals finite,
-/// enum codes in 0 .. FieldInfo::codes - 1.
-template <class State>
-void check_state(const State& s) {
-  bool valid = true;
-  thmc::for_each_field(s, [&](const thmc::FieldInfo& f, const auto& v) {
-    using V = field_t<decltype(v)>;
-    if constexpr (std::is_same_v<V, thmc::Vec3<double>>) {
-      valid = valid && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-    } else if constexpr (std::is_floating_point_v<V>) {
-      valid = valid && std::isfinite(v);
-    } else if constexpr (std::is_enum_v<V>) {
-      const long long code = static_cast<long long>(v);
-      valid = valid && code >= 0 && code < f.codes;
-    }
-  });
-  if (!valid) thmc::validate_state(s);
 }
 
 /// The dict holding the last part of a dotted name (created on the way when `create`).

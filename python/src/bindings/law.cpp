@@ -30,25 +30,9 @@ PyObject* kinematics_dtype_ptr = nullptr;
 
 py::dtype kinematics_dtype() { return py::reinterpret_borrow<py::dtype>(kinematics_dtype_ptr); }
 
-// PairKinematics has no field descriptors in the library: its members are listed here.
+// The kinematics dtype: PairKinematics' fields (for_each_field) at their offsets.
 void build_kinematics_dtype() {
-  Kinematics k{};
-  DtypeBuilder f;
-  const auto vec = [&](const char* name, const Vec& v) {
-    f.add(name, vec3_dtype(), offset_in(k, v), ssize(sizeof v), ssize(alignof(Vec)));
-  };
-  const auto real = [&](const char* name, const double& v) {
-    f.add(name, py::dtype::of<double>(), offset_in(k, v), ssize(sizeof v), ssize(alignof(double)));
-  };
-  vec("position_i", k.position_i);
-  vec("position_j", k.position_j);
-  vec("velocity_i", k.velocity_i);
-  vec("velocity_j", k.velocity_j);
-  vec("angular_velocity_i", k.angular_velocity_i);
-  vec("angular_velocity_j", k.angular_velocity_j);
-  real("radius_i", k.radius_i);
-  real("radius_j", k.radius_j);
-  kinematics_dtype_ptr = f.build(sizeof(Kinematics)).release().ptr();
+  kinematics_dtype_ptr = fields_dtype_of<Kinematics>().release().ptr();
 }
 
 Vec vector_attr(py::handle obj, const char* attr, const char* name, bool optional) {
@@ -118,7 +102,7 @@ struct Model {
   /// The dtype from the state's field descriptors (thmc::for_each_field) at measured offsets; the
   /// bond.* fields form the nested dtype "bond".
   static void build() {
-    py::dtype dt = state_dtype_of<State>();
+    py::dtype dt = fields_dtype_of<State>();
     if constexpr (M::has_bond) {
       const py::tuple bond = dt.attr("fields")["bond"];
       if (py::reinterpret_borrow<py::dtype>(bond[0]).itemsize() != ssize(sizeof(thmc::BondProperties<double>)))
@@ -160,7 +144,7 @@ struct Model {
       const State s = read(p[0]);
       Kinematics k;
       std::memcpy(&k, p[1], sizeof k);
-      check_state(s);
+      thmc::validate_state(s);
       thmc::validate(k);
       const typename M::StepResult r = M::step(params, s, k, dt, step_index);
       std::memcpy(o + i * ssize(sizeof(State)), static_cast<const void*>(&r.state), sizeof(State));
@@ -199,7 +183,7 @@ struct Model {
       char* o = static_cast<char*>(out.mutable_data());
       b.run([&](ssize i, const std::array<const char*, K + 2>& p) {
         const State s = read(p[0]);
-        check_state(s);
+        thmc::validate_state(s);
         thmc::BondProperties<double> bp{};
         for (std::size_t k = 0; k < K; ++k) {
           const double x = load(p[k + 1]);
@@ -235,7 +219,7 @@ struct Model {
       char* o = static_cast<char*>(out.mutable_data());
       b.run([&](ssize i, const std::array<const char*, 4>& p) {
         const State s = read(p[0]);
-        check_state(s);
+        thmc::validate_state(s);
         thmc::HydrateProperties<double> h{};
         h.youngs_modulus = load(p[1]);
         h.compressive_strength = load(p[2]);
@@ -256,7 +240,7 @@ struct Model {
     bool* o = out.mutable_data();
     b.run([&](ssize i, const std::array<const char*, 1>& p) {
       const State s = read(p[0]);
-      check_state(s);
+      thmc::validate_state(s);
       o[i] = M::bonded(s);
     });
     return finish(out, b.scalar());
@@ -275,7 +259,7 @@ struct Model {
     }
     b.run([&](ssize i, const std::array<const char*, 4>& p) {
       const State s = read(p[0]);
-      check_state(s);
+      thmc::validate_state(s);
       const double r_i = load(p[1]), r_j = load(p[2]), g = load(p[3]);
       thmc::detail::require_positive("radius_i", r_i, "m");
       thmc::detail::require_positive("radius_j", r_j, "m");
