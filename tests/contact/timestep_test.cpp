@@ -90,23 +90,31 @@ TEST(TimeStep, StiffBondStaysBoundedAtNinetyPercentOfTheEstimate) {
     const double mid = 0.5 * (lo + hi);
     (max_speed(kn, kr, gap, mid, 20000) < 10 * v0 ? lo : hi) = mid;
   }
-  std::printf("[ measured ] critical dt estimate %.4g s; instability at %.4f x estimate\n", estimate, hi);
-  EXPECT_GE(hi, 1.0);  // the estimate is safe
-  EXPECT_LE(hi, 2.0);  // and not wastefully small
+  std::printf("[ measured ] critical dt estimate %.4g s; instability at %.7f x estimate\n", estimate, hi);
+  EXPECT_GE(hi, 1.0);    // the estimate is safe
+  EXPECT_LE(hi, 1.001);  // and the exact step of the pair
 }
 
-TEST(TimeStep, ParticleBoundIsExactForOneContactBetweenEqualSpheres) {
+TEST(TimeStep, ParticleBoundForOneContactBetweenEqualSpheresAddsShearAndRolling) {
   const thmc::ContactStiffness<double> k{3e5, 1e5, 2e-4, 1.5e-4};
   const thmc::BodyInertia<double> body{1e-8, 4e-17, 1e-4};
   thmc::ParticleTimeStepBound<double> bound;
   bound.add(k, body, body);
-  // One contact, equal spheres: the Gershgorin row sum equals the pair's largest eigenvalue bound.
-  EXPECT_NEAR(bound.critical_time_step(), thmc::pair_critical_time_step(k, body, body),
-              1e-12 * thmc::pair_critical_time_step(k, body, body));
-  // More contacts: smaller step.
-  bound.add(k, body, body);
+  // One contact, equal spheres: the Gershgorin row sum is twice the largest of the three block
+  // terms, shear and rolling added; the pair's own estimate takes the larger of the two.
+  const double g2 = 1 / body.mass + body.lever * body.lever / body.inertia;
+  const double row = 2 * std::fmax(k.normal / body.mass, std::fmax(k.shear * g2 + k.rolling / body.inertia,
+                                                                     k.twisting / body.inertia));
+  EXPECT_NEAR(bound.critical_time_step(), 2 / std::sqrt(row), 1e-14 * bound.critical_time_step());
+  const double pair = 2 / std::sqrt(2 * std::fmax(k.normal / body.mass, std::fmax(k.shear * g2, k.rolling / body.inertia)));
+  EXPECT_NEAR(thmc::pair_critical_time_step(k, body, body), pair, 1e-14 * pair);
   EXPECT_LT(bound.critical_time_step(), thmc::pair_critical_time_step(k, body, body));
+  // More contacts: smaller step.
+  const double one = bound.critical_time_step();
+  bound.add(k, body, body);
+  EXPECT_NEAR(bound.critical_time_step(), one / std::sqrt(2.0), 1e-14 * one);
   EXPECT_EQ(thmc::ParticleTimeStepBound<double>{}.critical_time_step(), HUGE_VAL);
+  EXPECT_EQ(thmc::pair_critical_time_step(thmc::ContactStiffness<double>{}, body, body), HUGE_VAL);
 }
 
 }  // namespace
