@@ -14,13 +14,31 @@
 
 #include <thmc/bond.hpp>
 
+#include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "config.hpp"
 
 namespace dem {
+
+/// A file that cannot be written (disk full, file-size limit, permissions); the message names the
+/// file, the operation and the system's reason.
+class io_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A checkpoint (or sample file) that is refused: truncated, damaged, of another format version or
+/// data layout. The message names the file and what is wrong. A config_error, so every place that
+/// reports configuration problems reports it too.
+class checkpoint_error : public config_error {
+ public:
+  using config_error::config_error;
+};
 
 using Vec = thmc::Vec3<double>;
 using Model = thmc::ContactModel<double, thmc::feature::full>;
@@ -93,9 +111,14 @@ class Simulation {
   void run();
   /// Advances n steps (stage logic included, no files): for tests and the benchmark.
   void advance(std::int64_t n);
-  /// The checkpoint as bytes, and its inverse (replaces this simulation's state).
+  /// The checkpoint as bytes (format in checkpoint_format below), and its inverse (replaces this
+  /// simulation's state). `source` names the bytes' origin (the file) in restore's messages; a
+  /// damaged, truncated or other-version checkpoint throws checkpoint_error and changes nothing.
   std::string checkpoint() const;
-  void restore(const std::string& bytes);
+  void restore(const std::string& bytes, const std::string& source = "checkpoint");
+  /// The physical state alone (particles, contacts, bonds, walls, stage, rows: the checkpoint's
+  /// payload without the scene text and the timers): what a restarted run must reproduce to the bit.
+  std::string state_bytes() const;
 
   // ---- state, read-only ----
   const Config& config() const { return cfg_; }
@@ -162,10 +185,12 @@ class Simulation {
   void generate();
   void load_sample(std::string file);
   void set_masses();
-  template <class Archive> void serialise(Archive& a);
+  template <class Archive> void serialise_state(Archive& a);
+  template <class Archive> void serialise_timers(Archive& a);
 
   // output (output.cpp)
-  void write_outputs(bool final);
+  void write_outputs();     // the files of a finished run
+  void write_checkpoint();  // checkpoint.bin and timeseries.csv.partial
   void write_vtk() const;
   void write_summary() const;
   void report_progress(bool force);
@@ -202,14 +227,99 @@ class Simulation {
   std::int64_t load_steps_timed_ = 0;
   double progress_clock_ = 0, progress_fraction_ = 0;
   std::int64_t progress_step_ = 0;
+  std::int64_t checkpoint_step_ = -1;  // step of the last checkpoint this process wrote (-1: none)
 };
 
 /// Recomputes the metrics of a finished run (yield, strength) in `dir` from its timeseries.csv and
 /// rewrites them in its summary.json (thmc_dem --analyse DIR).
 void analyse_run(const std::string& dir);
 
-/// Writes `data` to `path` through a temporary file and a rename: a reader never sees half a file.
+/// Writes `data` to `path` through `path`.tmp in the same directory: every write, the fsync and the
+/// close are checked, then the temporary file is renamed over `path` (and the directory synced).
+/// On any failure the temporary file is removed, `path` is left as it was, and io_error names the
+/// file, the operation and the reason. A reader never sees half a file, and a process killed at
+/// any moment leaves either the old or the new `path`.
 void write_atomically(const std::string& path, const std::string& data);
 std::string read_file(const std::string& path);
+
+/// The checkpoint file (format version 3), all integers in the writing machine's byte order:
+///
+///   offset size  field
+///        0    8  magic "THMCDEM3" (the last character is the format version)
+///        8    4  header size (64)
+///       12    4  byte-order mark 0x01020304
+///       16    8  payload size (bytes after the header)
+///       24    4  CRC-32 of the payload
+///       28    4  sizeof(State), the contact state of this build
+///       32    8  state layout: FNV-1a 64 of the State's field descriptors (thmc::for_each_field)
+///       40    8  record layout: FNV-1a 64 of the sizes of every other record stored as bytes
+///       48    4  thmc version (major * 10000 + minor * 100 + patch)
+///       52    8  reserved (0)
+///       60    4  CRC-32 of header bytes 0..59
+///       64       payload: scene text (u64 length + `key = value` lines), state (state_bytes()),
+///                timers (wall and CPU seconds, for summary.json)
+namespace checkpoint_format {
+inline constexpr int version = 3;
+inline constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', char('0' + version)};
+inline constexpr std::size_t header_size = 64;
+inline constexpr std::uint32_t byte_order_mark = 0x01020304u;
+enum Offset : std::size_t {
+  magic_at = 0,
+  header_size_at = 8,
+  byte_order_at = 12,
+  payload_size_at = 16,
+  payload_crc_at = 24,
+  state_size_at = 28,
+  state_layout_at = 32,
+  record_layout_at = 40,
+  library_version_at = 48,
+  reserved_at = 52,
+  header_crc_at = 60,
+};
+
+/// CRC-32 (IEEE 802.3, reflected, as zlib's crc32): continues from `crc` (0 for a new sum).
+std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
+
+/// FNV-1a 64.
+struct Fnv1a {
+  std::uint64_t value = 0xcbf29ce484222325ull;
+  void add_bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) value = (value ^ p[k]) * 0x100000001b3ull;
+  }
+  void add(std::uint64_t v) {  // the same hash on every byte order
+    unsigned char b[8];
+    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(v >> (8 * k));
+    add_bytes(b, sizeof b);
+  }
+  void add(const char* text) {
+    for (const char* c = text; *c; ++c) add_bytes(c, 1);
+    add_bytes("", 1);  // a terminator: ("ab", "c") and ("a", "bc") differ
+  }
+};
+
+/// The layout of a contact state as its descriptors give it: size, then per field its name, unit,
+/// mirror rule, code count, kind (real, vector, integer, enum), size and offset. A field added,
+/// removed, renamed, retyped or moved changes it.
+template <class S>
+std::uint64_t state_layout() {
+  static_assert(std::is_trivially_copyable_v<S>);
+  Fnv1a h;
+  h.add(sizeof(S));
+  const S s{};
+  thmc::for_each_field(s, [&](const thmc::FieldInfo& f, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    const std::uint64_t kind = std::is_floating_point_v<T> ? 1 : std::is_enum_v<T> ? 3 : std::is_integral_v<T> ? 2 : 4;
+    h.add(f.name);
+    h.add(f.unit);
+    h.add(std::uint64_t(f.mirror));
+    h.add(std::uint64_t(f.codes));
+    h.add(kind);
+    h.add(sizeof(T));
+    h.add(std::uint64_t(reinterpret_cast<const char*>(&v) - reinterpret_cast<const char*>(&s)));
+  });
+  return h.value;
+}
+}  // namespace checkpoint_format
 
 }  // namespace dem

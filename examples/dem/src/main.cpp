@@ -3,6 +3,7 @@
 //   thmc_dem --restart out/checkpoint.bin [output.*=...]  resume a run bit-identically
 //   thmc_dem --analyse DIR...                             recompute a finished run's metrics
 //   thmc_dem --help                                       the keys, their defaults and units
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,6 +12,9 @@
 #include "dem.hpp"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, reported with the file's name,
+  // instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     std::string config_file, restart;
     std::vector<std::string> assignments;

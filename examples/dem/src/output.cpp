@@ -3,10 +3,12 @@
 // truncated file; the time series of an unfinished run is `timeseries.csv.partial`, and
 // `summary.json` exists only once the run has finished.
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,9 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "analysis.hpp"
 #include "dem.hpp"
@@ -55,15 +60,62 @@ double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 }  // namespace
 
+namespace checkpoint_format {
+namespace {
+struct CrcTable {
+  std::uint32_t entry[256];
+  constexpr CrcTable() : entry() {
+    for (std::uint32_t k = 0; k < 256; ++k) {
+      std::uint32_t c = k;
+      for (int bit = 0; bit < 8; ++bit) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      entry[k] = c;
+    }
+  }
+};
+constexpr CrcTable crc_table{};
+}  // namespace
+
+std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::uint32_t c = ~crc;
+  for (std::size_t k = 0; k < size; ++k) c = crc_table.entry[(c ^ p[k]) & 0xffu] ^ (c >> 8);
+  return ~c;
+}
+}  // namespace checkpoint_format
+
 void write_atomically(const std::string& path, const std::string& data) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(data.data(), std::streamsize(data.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+  auto fail = [&](const char* operation, const std::string& file, int error, int fd) {
+    if (fd >= 0) ::close(fd);
+    ::unlink(tmp.c_str());
+    throw io_error("cannot write '" + path + "': " + operation + " '" + file + "' failed: " + std::strerror(error) +
+                   " ('" + path + "' is left as it was)");
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("open", tmp, errno, -1);
+  const char* p = data.data();
+  std::size_t left = data.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("write", tmp, errno, fd);
+    }
+    if (n == 0) fail("write", tmp, EIO, fd);
+    p += n;
+    left -= std::size_t(n);
   }
-  std::filesystem::rename(tmp, path);
+  if (::fsync(fd) != 0) fail("fsync", tmp, errno, fd);  // delayed write errors (disk full) show here
+  if (::close(fd) != 0) fail("close", tmp, errno, -1);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename to", path, errno, -1);
+  // The rename reaches the disk with its directory (best effort: some file systems cannot sync one).
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    (void)::fsync(dfd);
+    ::close(dfd);
+  }
 }
 
 std::string read_file(const std::string& path) {
@@ -71,6 +123,7 @@ std::string read_file(const std::string& path) {
   if (!in) throw config_error("cannot read '" + path + "'");
   std::ostringstream s;
   s << in.rdbuf();
+  if (in.bad()) throw config_error("cannot read '" + path + "': read error");
   return s.str();
 }
 
@@ -87,27 +140,38 @@ void Simulation::run() {
     wall_seconds_ += spent;
     cpu_seconds_ += cpu;
     if (loading) load_wall_seconds_ += spent, load_cpu_seconds_ += cpu, ++load_steps_timed_;
-    if (cfg_.checkpoint_interval > 0 && step_ % cfg_.checkpoint_interval == 0) write_outputs(false);
+    if (cfg_.checkpoint_interval > 0 && step_ % cfg_.checkpoint_interval == 0) write_checkpoint();
     if (frame) write_vtk();
     report_progress(false);
   }
   report_progress(true);
   if (stage_ == Stage::done) {
-    write_outputs(true);
+    write_outputs();
   } else {  // stopped by numerics.max_steps: leave a resumable run, not a finished-looking one
-    write_outputs(false);
+    write_checkpoint();
     std::cerr << "thmc_dem: stopped at numerics.max_steps = " << cfg_.max_steps << "; resume with --restart "
               << cfg_.out << "/checkpoint.bin numerics.max_steps=N\n";
   }
 }
 
-void Simulation::write_outputs(bool final) {
-  const std::string dir = cfg_.out + "/";
-  if (!final) {
-    write_atomically(dir + "checkpoint.bin", checkpoint());
-    write_atomically(dir + "timeseries.csv.partial", csv(rows_));
-    return;
+// A checkpoint that cannot be written stops the run: the error names the file and the reason, and
+// says which checkpoint on disk the run can be resumed from (the previous one is never touched).
+void Simulation::write_checkpoint() {
+  const std::string file = cfg_.out + "/checkpoint.bin";
+  try {
+    write_atomically(file, checkpoint());
+    checkpoint_step_ = step_;
+    write_atomically(cfg_.out + "/timeseries.csv.partial", csv(rows_));
+  } catch (const io_error& e) {
+    throw io_error(std::string(e.what()) + "; the run stops at step " + std::to_string(step_) +
+                   (checkpoint_step_ >= 0 ? "; '" + file + "' holds step " + std::to_string(checkpoint_step_) +
+                                                ": resume with --restart " + file
+                                          : "; no checkpoint was written by this run"));
   }
+}
+
+void Simulation::write_outputs() {
+  const std::string dir = cfg_.out + "/";
   if (cfg_.test == "prepare") write_atomically(dir + "sample.bin", checkpoint());
   if (cfg_.vtk_interval > 0 && step_ % cfg_.vtk_interval != 1) write_vtk();  // the last frame
   write_atomically(dir + "timeseries.csv", csv(rows_));
