@@ -26,6 +26,13 @@ if(THMC_BUILD_TESTS)
                         nlohmann_json::nlohmann_json)
   gtest_discover_tests(thmc_dem_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS dem)
+  # Checkpoints under faults: damaged files, failed writes, killed processes (runs thmc_dem itself).
+  add_executable(thmc_dem_checkpoint_test tests/checkpoint_test.cpp)
+  target_link_libraries(thmc_dem_checkpoint_test PRIVATE thmc_dem_core thmc_project_options GTest::gtest_main)
+  target_compile_definitions(thmc_dem_checkpoint_test PRIVATE THMC_DEM_EXE="$<TARGET_FILE:thmc_dem>")
+  add_dependencies(thmc_dem_checkpoint_test thmc_dem)
+  gtest_discover_tests(thmc_dem_checkpoint_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS dem)
   # The command line fails fast, naming the key.
   add_test(NAME thmc_dem_cli_unknown_key COMMAND thmc_dem sample.partcles=10)
   set_tests_properties(thmc_dem_cli_unknown_key PROPERTIES LABELS dem
