@@ -496,8 +496,95 @@ double PairThmc::memory_usage() { return 0.0; }
 
 // ---- restart: settings, coefficients and the broken-bond counters ---------------------------------
 // (every bond's State travels with fix neigh/history's per-atom restart data)
+//
+// The settings record opens with a layout record, so that a restart file written by a build with
+// another contact state is refused instead of misread:
+//   char[8] "THMCPAIR", int record format, int thmc version (major * 10000 + minor * 100 + patch),
+//   int feature bits (thmc::feature), int doubles of State per contact, uint64 State layout
+//   (FNV-1a 64 of the library's field descriptors), int pair_coeff parameters per type pair,
+//   uint64 FNV-1a 64 of their names.
+
+namespace {
+
+constexpr char layout_tag[8] = {'T', 'H', 'M', 'C', 'P', 'A', 'I', 'R'};
+constexpr int layout_format = 1;
+constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR * 100 + THMC_VERSION_PATCH;
+
+struct Fnv1a {
+  std::uint64_t value = 0xcbf29ce484222325ull;
+  void bytes(const void *data, std::size_t n) {
+    const auto *p = static_cast<const unsigned char *>(data);
+    for (std::size_t k = 0; k < n; ++k) value = (value ^ p[k]) * 0x100000001b3ull;
+  }
+  void number(std::uint64_t v) {
+    unsigned char b[8];
+    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(v >> (8 * k));
+    bytes(b, sizeof b);
+  }
+  void text(const char *t) { bytes(t, std::strlen(t) + 1); }
+};
+
+// Size, then per field: name, unit, mirror rule, codes, size and offset (from thmc::for_each_field).
+std::uint64_t state_layout() {
+  Fnv1a h;
+  h.number(sizeof(PairThmc::State));
+  const PairThmc::State s{};
+  thmc::for_each_field(s, [&](const thmc::FieldInfo &f, const auto &v) {
+    h.text(f.name);
+    h.text(f.unit);
+    h.number(static_cast<std::uint64_t>(f.mirror));
+    h.number(static_cast<std::uint64_t>(f.codes));
+    h.number(sizeof(v));
+    h.number(static_cast<std::uint64_t>(reinterpret_cast<const char *>(&v) - reinterpret_cast<const char *>(&s)));
+  });
+  return h.value;
+}
+
+int feature_bits() {
+  using M = PairThmc::Model;
+  return (M::has_rolling ? int(thmc::feature::rolling) : 0) | (M::has_twisting ? int(thmc::feature::twisting) : 0) |
+         (M::has_bond ? int(thmc::feature::bond) : 0) |
+         (M::has_environment_updates ? int(thmc::feature::environment_updates) : 0);
+}
+
+std::string feature_text(int bits) {
+  std::string t;
+  const char *names[4] = {"rolling", "twisting", "bond", "environment_updates"};
+  for (int k = 0; k < 4; ++k)
+    if (bits & (1 << k)) t += (t.empty() ? "" : "|") + std::string(names[k]);
+  if (bits >> 4) t += (t.empty() ? "" : "|") + fmt::format("unknown bits {:#x}", bits >> 4);
+  return t.empty() ? "none" : t;
+}
+
+std::string version_text(int v) { return fmt::format("{}.{}.{}", v / 10000, v / 100 % 100, v % 100); }
+
+std::uint64_t coeff_names() {
+  Fnv1a h;
+  for (const Coeff &c : coeffs_table()) h.text(c.name.c_str());
+  return h.value;
+}
+
+struct LayoutRecord {
+  char tag[8];
+  int format, version, features, state_doubles;
+  std::uint64_t state_layout;
+  int coeffs;
+  std::uint64_t coeff_names;
+};
+
+}  // namespace
 
 void PairThmc::write_restart_settings(FILE *fp) {
+  fwrite(layout_tag, 1, sizeof layout_tag, fp);
+  const int head[4] = {layout_format, library_version, feature_bits(), state_doubles};
+  fwrite(head, sizeof(int), 4, fp);
+  const std::uint64_t layout = state_layout();
+  fwrite(&layout, sizeof layout, 1, fp);
+  const int coeffs = static_cast<int>(coeffs_table().size());
+  fwrite(&coeffs, sizeof(int), 1, fp);
+  const std::uint64_t names = coeff_names();
+  fwrite(&names, sizeof names, 1, fp);
+
   const int per_atom = environment_per_atom ? 1 : 0;
   fwrite(&per_atom, sizeof(int), 1, fp);
   for (const std::string &s : environment_text) {
@@ -509,20 +596,72 @@ void PairThmc::write_restart_settings(FILE *fp) {
   fwrite(base_broken, sizeof(double), 8, fp);
 }
 
+// Refuses (on every rank) a layout record that this build cannot continue, naming what differs.
+static void check_layout(Error *error, const LayoutRecord &r, const std::string &file) {
+  const std::string where = "pair thmc: restart file '" + file + "': ";
+  if (std::memcmp(r.tag, layout_tag, sizeof layout_tag) != 0)
+    error->all(FLERR, where + "no pair thmc layout record (written by an older pair thmc, or damaged): it cannot "
+                              "be continued by this build");
+  if (r.format != layout_format)
+    error->all(FLERR, where + fmt::format("layout record of format {}, this build reads {}", r.format, layout_format));
+  const std::string writer = fmt::format("thmc {}, features {}, {} doubles of contact state", version_text(r.version),
+                                         feature_text(r.features), r.state_doubles);
+  const std::string reader = fmt::format("thmc {}, features {}, {} doubles", version_text(library_version),
+                                         feature_text(feature_bits()), static_cast<int>(PairThmc::state_doubles));
+  if (r.features != feature_bits() || r.state_doubles != PairThmc::state_doubles)
+    error->all(FLERR, where + fmt::format("written with {}; this build has {}: its per-contact states cannot be read",
+                                          writer, reader));
+  if (r.state_layout != state_layout())
+    error->all(FLERR, where + fmt::format("contact-state layout {:#x} ({}) differs from this build's {:#x} ({}): "
+                                          "fields added, renamed or moved",
+                                          r.state_layout, writer, state_layout(), reader));
+  if (r.coeffs != static_cast<int>(coeffs_table().size()) || r.coeff_names != coeff_names())
+    error->all(FLERR, where + fmt::format("{} pair_coeff parameters per type pair (names {:#x}, thmc {}), this "
+                                          "build {} (names {:#x}, thmc {})",
+                                          r.coeffs, r.coeff_names, version_text(r.version), coeffs_table().size(),
+                                  coeff_names(), version_text(library_version)));
+}
+
 void PairThmc::read_restart_settings(FILE *fp) {
+  LayoutRecord record{};
   int per_atom = 0;
   int length[3] = {};
   char text[3][256] = {};
+  int bad_length = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, record.tag, 1, sizeof record.tag, fp, nullptr, error);
+    if (std::memcmp(record.tag, layout_tag, sizeof layout_tag) == 0) {
+      int head[4];
+      utils::sfread(FLERR, head, sizeof(int), 4, fp, nullptr, error);
+      record.format = head[0], record.version = head[1], record.features = head[2], record.state_doubles = head[3];
+      utils::sfread(FLERR, &record.state_layout, sizeof record.state_layout, 1, fp, nullptr, error);
+      utils::sfread(FLERR, &record.coeffs, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &record.coeff_names, sizeof record.coeff_names, 1, fp, nullptr, error);
+    }
+  }
+  MPI_Bcast(&record, static_cast<int>(sizeof record), MPI_BYTE, 0, world);
+  // Called by the read_restart command only, whose first argument is the file.
+  restart_file = input->narg > 0 ? input->arg[0] : "(unnamed)";
+  check_layout(error, record, restart_file);
   if (comm->me == 0) {
     utils::sfread(FLERR, &per_atom, sizeof(int), 1, fp, nullptr, error);
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3 && !bad_length; ++k) {
       utils::sfread(FLERR, &length[k], sizeof(int), 1, fp, nullptr, error);
-      if (length[k] < 0 || length[k] > 255) error->one(FLERR, "pair thmc: corrupt restart file");
+      if (length[k] < 0 || length[k] > 255) {
+        bad_length = length[k] < 0 ? -1 : length[k];
+        break;
+      }
       utils::sfread(FLERR, text[k], 1, static_cast<size_t>(length[k]), fp, nullptr, error);
     }
-    utils::sfread(FLERR, &update_every, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, base_broken, sizeof(double), 8, fp, nullptr, error);
+    if (!bad_length) {
+      utils::sfread(FLERR, &update_every, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, base_broken, sizeof(double), 8, fp, nullptr, error);
+    }
   }
+  MPI_Bcast(&bad_length, 1, MPI_INT, 0, world);
+  if (bad_length)
+    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: an environment text of length {} (0 to 255)",
+                                  restart_file, bad_length));
   MPI_Bcast(&per_atom, 1, MPI_INT, 0, world);
   MPI_Bcast(length, 3, MPI_INT, 0, world);
   MPI_Bcast(&text[0][0], 3 * 256, MPI_CHAR, 0, world);

@@ -68,6 +68,9 @@ class PairThmc : public Pair {
   /// The state of contact (i, j) seen from i (thmc convention), for tests and single().
   static State swapped(const State &s);
 
+  /// The file read_restart took this pair's settings from (empty otherwise), for messages.
+  std::string restart_file;
+
   struct TypePair {
     thmc::ContactParameters<double> contact{};
     thmc::BondParameters<double> bond{};
