@@ -63,7 +63,36 @@ math(EXPR _after "${_split} + 1")
 compare(restart_continues_run split second 0 ${_after})
 compare(restart_continues_uninterrupted full second 1e-3 ${_after})
 
-# 3. The same sample on 1 and 2 MPI ranks: the same broken-bond counts, the same stress history to
+# 3. Restart files that this build cannot continue: the restart of test 2, altered as another build
+#    (contact state of another size, feature composition, layout or parameter table), an older pair
+#    thmc (no layout record) or damage (another history length in fix neigh/history) would write it.
+#    LAMMPS must stop with the message that names what differs; the unaltered file runs (test 2).
+add_executable(thmc_lammps_alter_restart alter_restart.cpp)
+target_compile_options(thmc_lammps_alter_restart PRIVATE ${_thmc_lammps_warnings})
+target_compile_features(thmc_lammps_alter_restart PRIVATE cxx_std_17)
+set(_refusal_state_doubles
+    "ERROR: pair thmc: restart file '[^']*altered_state_doubles.restart': written with thmc [0-9.]+, features rolling.twisting.bond.environment_updates, [0-9]+ doubles of contact state; this build has thmc [0-9.]+, features rolling.twisting.bond.environment_updates, [0-9]+ doubles: its per-contact states cannot be read")
+set(_refusal_features
+    "ERROR: pair thmc: restart file '[^']*altered_features.restart': written with thmc [0-9.]+, features rolling.twisting.bond, [0-9]+ doubles of contact state; this build has thmc [0-9.]+, features rolling.twisting.bond.environment_updates")
+set(_refusal_layout "ERROR: pair thmc: restart file '[^']*altered_layout.restart': contact-state layout 0x[0-9a-f]+ .* differs from this build's 0x[0-9a-f]+")
+set(_refusal_coefficients "ERROR: pair thmc: restart file '[^']*altered_coefficients.restart': [0-9]+ pair_coeff parameters per type pair")
+set(_refusal_legacy "ERROR: pair thmc: restart file '[^']*altered_legacy.restart': no pair thmc layout record .written by an older pair thmc")
+set(_refusal_history
+    "ERROR: pair thmc: restart file '[^']*altered_history.restart': per-contact history .fix neigh/history. of [0-9]+ values per contact, this build stores [0-9]+")
+foreach(change state_doubles features layout coefficients legacy history)
+  add_test(NAME thmc_lammps_alter_restart_${change}
+           COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_${change}.restart ${change})
+  set_tests_properties(thmc_lammps_alter_restart_${change} PROPERTIES FIXTURES_REQUIRED restart_file
+                       FIXTURES_SETUP altered_${change})
+  add_test(NAME thmc_lammps_refuses_restart_${change}
+           COMMAND thmc_lmp -in ${_deck} -log none -var mode second -var steps ${_steps} -var split ${_split}
+                   -var restart ${_runs}/altered_${change}.restart -var out ${_runs}/refused_${change}.txt
+                   -var csv ${_runs}/refused_${change}.csv)
+  set_tests_properties(thmc_lammps_refuses_restart_${change} PROPERTIES FIXTURES_REQUIRED altered_${change}
+                       ENVIRONMENT "${_mpi_env}" PASS_REGULAR_EXPRESSION "${_refusal_${change}}")
+endforeach()
+
+# 4. The same sample on 1 and 2 MPI ranks: the same broken-bond counts, the same stress history to
 #    round-off (and a 1-rank restart file continued on 2 ranks).
 if(MPIEXEC_EXECUTABLE)
   run_sample(full_np2 2)
@@ -77,7 +106,7 @@ else()
   set_tests_properties(thmc_lammps_ranks_1_vs_2 PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
 
-# 4. The plugin form, where this LAMMPS has the PLUGIN package.
+# 5. The plugin form, where this LAMMPS has the PLUGIN package.
 if(THMC_LAMMPS_HAS_PLUGIN)
   get_target_property(_lmp_lib LAMMPS::lammps LOCATION)
   find_program(_lmp_exe NAMES lmp lmp_serial lmp_mpi)
