@@ -378,4 +378,33 @@ TEST(TimeStepBounds, EstimateAgainstExactStepAndLeapfrogInstability) {
   }
 }
 
+// The estimate is the stability limit of the pair linearised about rest. A bonded pair that also
+// spins rigidly about its line of centres (spin rate a fraction of w_max) is printed for
+// docs/physics.md section 12: there leapfrog integration of the law becomes unstable below it.
+TEST(TimeStepBounds, SpinningBondedPairAgainstTheEstimate) {
+  for (const double ratio : {1.0, 10.0}) {
+    const double ri = 1e-4, rj = ri / ratio, gap = 0.02 * rj;
+    const Pair pair(ri, rj, gap, true);
+    const double estimate = thmc::pair_critical_time_step(pair.stiffness(), pair.body_i(), pair.body_j());
+    for (const double spin : {0.0, 1e-5, 1e-4, 1e-3}) {
+      thmc::PairKinematics<double> excited = excite(pair, 1e-6 * gap);
+      const V rigid{spin * 2 / estimate, 0, 0};  // about the line of centres: no relative motion
+      excited.angular_velocity_i += rigid;
+      excited.angular_velocity_j += rigid;
+      double lo = 0.01, hi = 1.5;
+      ASSERT_TRUE(unstable(pair, excited, hi * estimate, 20000));
+      if (unstable(pair, excited, lo * estimate, 20000)) hi = lo;
+      for (int it = 0; it < 30 && hi > lo; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (unstable(pair, excited, mid * estimate, 20000) ? hi : lo) = mid;
+      }
+      std::printf("[ measured ] bonded 1:%g spinning at %g w_max about the normal: unstable at %.4f x estimate\n", ratio,
+                  spin, hi);
+      if (spin == 0) {
+        EXPECT_NEAR(hi, 1.0, 1e-6);
+      }
+    }
+  }
+}
+
 }  // namespace
