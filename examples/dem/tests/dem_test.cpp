@@ -379,6 +379,8 @@ void expect_same(const Simulation& a, const Simulation& b) {
   }
   EXPECT_EQ(a.time(), b.time());
   EXPECT_EQ(a.time_step(), b.time_step());
+  // And the whole physical state, byte for byte (what a checkpoint stores, timers aside).
+  EXPECT_TRUE(a.state_bytes() == b.state_bytes());
 }
 
 TEST_F(Sample, RunIsDeterministic) {
