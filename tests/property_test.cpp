@@ -12,7 +12,9 @@
 //   - split runs: Model::update in place, with the state and kinematics copied as bytes (a
 //     restart) part way, gives the same numbers as Model::step;
 //   - bonds: a broken bond stays broken with zero bond forces and its record unchanged; a contact
-//     never bonded keeps a value-initialised bond slice (apart from fields updated every step);
+//     never bonded keeps a value-initialised bond slice (apart from fields updated every step, and
+//     E_b once update_environment has recorded it); with environment updates, new hydrate
+//     properties arrive before a random step, and the properties above still hold;
 //   - switched-off parts: without rolling and twisting the state has no such fields and the
 //     torques are the shear couple alone; a particle part whose spheres are apart carries no
 //     force and keeps no history.
@@ -239,7 +241,7 @@ std::string bond_status(const typename Model::State& s) {
 
 struct Counts {
   long long cases = 0, steps = 0, bonded_steps = 0, breaks = 0, broken_steps = 0, overlapping_steps = 0,
-            separated_steps = 0, sliding = 0;
+            separated_steps = 0, sliding = 0, environment_updates = 0;
 };
 
 // One random case: returns "" or what failed.
@@ -309,6 +311,14 @@ std::string run_case(Random& r, Counts& counts) {
   a.k.angular_velocity_j = r.ball<Real>(v / rj);
 
   const int steps = 4 + static_cast<int>(r.uniform(0, 9));
+  // With environment updates: new hydrate properties before one step (T, P or w changed).
+  const int environment_step = Model::has_environment_updates && r.chance(0.5) ? static_cast<int>(r.uniform(0, steps)) : -1;
+  typename Model::bond_part::Environment hydrate{};
+  if constexpr (Model::has_environment_updates) {
+    hydrate.youngs_modulus = Real(r.log_uniform(1e7, 1e10));
+    hydrate.tensile_strength = Real(r.log_uniform(1e4, 1e7));
+    hydrate.compressive_strength = Real(double(hydrate.tensile_strength) * r.log_uniform(1, 100));
+  }
   const bool zero_first = r.chance(0.3);  // an initial force evaluation with dt = 0
   const int restart = 1 + static_cast<int>(r.uniform(0, steps - 1));
   const V centre = a.k.position_i + r.ball<Real>(2 * (ri + rj));
@@ -324,6 +334,14 @@ std::string run_case(Random& r, Counts& counts) {
         a.state = Model::create_bond(a.state, props, youngs);
         m.state = Model::create_bond(m.state, props, youngs);
         s.state = Model::create_bond(s.state, props, youngs);
+      }
+    }
+    if constexpr (Model::has_environment_updates) {
+      if (n == environment_step) {
+        a.state = Model::update_environment(a.state, hydrate);
+        m.state = Model::update_environment(m.state, hydrate);
+        s.state = Model::update_environment(s.state, hydrate);
+        ++counts.environment_updates;
       }
     }
     std::ostringstream where;
@@ -391,8 +409,13 @@ std::string run_case(Random& r, Counts& counts) {
       const auto& b1 = ra.state;
       if (b0.bond_status == thmc::BondStatus::none) {
         if (b1.bond_status != thmc::BondStatus::none) return fail("a bond formed by itself");
-        const std::string changed = differing_fields(bond_slice<Model>(b1), bond_slice<Model>(fresh), kUpdatedEveryStep);
-        if (!changed.empty()) return fail("never-bonded contact, bond slice changed:" + changed);
+        // The step leaves it as it was: value-initialised, unless update_environment recorded E_b.
+        const std::string changed = differing_fields(bond_slice<Model>(b1), bond_slice<Model>(b0), kUpdatedEveryStep);
+        if (!changed.empty()) return fail("never-bonded contact, the step changed its bond slice:" + changed);
+        if (environment_step < 0 || n < environment_step) {
+          const std::string unset = differing_fields(bond_slice<Model>(b1), bond_slice<Model>(fresh), kUpdatedEveryStep);
+          if (!unset.empty()) return fail("never-bonded contact, bond slice not value-initialised:" + unset);
+        }
       } else if (b0.bond_status == thmc::BondStatus::broken) {
         ++counts.broken_steps;
         if (b1.bond_status != thmc::BondStatus::broken) return fail("a broken bond re-formed");
@@ -513,9 +536,9 @@ TYPED_TEST(Property, RandomPairsIntegratedByAHost) {
     }
   }
   std::printf("[ measured ] %lld cases, %lld steps: %lld overlapping, %lld separated, %lld sliding, %lld bonded, "
-              "%lld breaks, %lld after breaking\n",
+              "%lld breaks, %lld after breaking, %lld environment updates\n",
               counts.cases, counts.steps, counts.overlapping_steps, counts.separated_steps, counts.sliding,
-              counts.bonded_steps, counts.breaks, counts.broken_steps);
+              counts.bonded_steps, counts.breaks, counts.broken_steps, counts.environment_updates);
   // The cases reach every regime the properties speak of.
   if (only < 0 && cases >= 1000) {
     EXPECT_GT(counts.overlapping_steps, counts.steps / 10);
@@ -525,6 +548,9 @@ TYPED_TEST(Property, RandomPairsIntegratedByAHost) {
       EXPECT_GT(counts.bonded_steps, counts.steps / 10);
       EXPECT_GT(counts.breaks, counts.cases / 20);
       EXPECT_GT(counts.broken_steps, counts.steps / 20);
+    }
+    if (Model::has_environment_updates) {
+      EXPECT_GT(counts.environment_updates, counts.cases / 4);
     }
   }
 }
