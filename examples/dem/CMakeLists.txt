@@ -31,8 +31,16 @@ if(THMC_BUILD_TESTS)
   target_link_libraries(thmc_dem_checkpoint_test PRIVATE thmc_dem_core thmc_project_options GTest::gtest_main)
   target_compile_definitions(thmc_dem_checkpoint_test PRIVATE THMC_DEM_EXE="$<TARGET_FILE:thmc_dem>")
   add_dependencies(thmc_dem_checkpoint_test thmc_dem)
+  # Its sample, prepared once for the tests' processes (the keys of the test's fixture).
+  set(_checkpoint_sample ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_sample)
+  add_test(NAME thmc_dem_checkpoint_sample
+           COMMAND thmc_dem test=prepare sample.particles=300 sample.prepare_strain_rate=200 load.log_stress_rate=3000
+                   hydrate.normalisation=geometric output.progress_interval=0 hydrate.salinity=10
+                   load.final_stress=4e6 output.dir=${_checkpoint_sample})
+  set_tests_properties(thmc_dem_checkpoint_sample PROPERTIES LABELS dem FIXTURES_SETUP dem_checkpoint_sample)
   gtest_discover_tests(thmc_dem_checkpoint_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS dem)
+                       PROPERTIES LABELS dem FIXTURES_REQUIRED dem_checkpoint_sample
+                                  ENVIRONMENT THMC_DEM_CHECKPOINT_SAMPLE=${_checkpoint_sample}/sample.bin)
   # The command line fails fast, naming the key.
   add_test(NAME thmc_dem_cli_unknown_key COMMAND thmc_dem sample.partcles=10)
   set_tests_properties(thmc_dem_cli_unknown_key PROPERTIES LABELS dem

@@ -15,11 +15,13 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <fcntl.h>
@@ -116,14 +118,22 @@ class Checkpoints : public ::testing::Test {
             "output.dir=" + out,         "output.checkpoint_interval=" + std::to_string(interval),
             "numerics.max_steps=" + std::to_string(max_steps)};
   }
+  // The sample comes from THMC_DEM_CHECKPOINT_SAMPLE when ctest has prepared it (once for all the
+  // tests' processes, with these keys), else it is prepared here.
   static void SetUpTestSuite() {
     dir_ = temp_dir("suite");
-    Config c = base();
-    c.sample_file.clear();
-    c.test = "prepare";
-    c.out = dir_ + "/prepare";
-    Simulation s(c);
-    s.run();
+    std::filesystem::create_directories(dir_ + "/prepare");
+    const char* prepared = std::getenv("THMC_DEM_CHECKPOINT_SAMPLE");
+    if (prepared && exists(prepared)) {
+      std::filesystem::copy_file(prepared, dir_ + "/prepare/sample.bin");
+    } else {
+      Config c = base();
+      c.sample_file.clear();
+      c.test = "prepare";
+      c.out = dir_ + "/prepare";
+      Simulation s(c);
+      s.run();
+    }
     start_ = Simulation(base()).step_index();
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
@@ -375,16 +385,31 @@ std::int64_t step_of(const std::string& checkpoint) { return Simulation::resume(
 
 TEST_F(Checkpoints, BinaryStopsAtAFailedCheckpointAndResumesBitIdentically) {
   // Breaks: a file-size limit that the checkpoints of the running thmc_dem outgrow (as a disk that
-  // fills up). Survives: the run stops (exit status 1) with a message naming the file, the reason
-  // and the checkpoint to resume from; that checkpoint loads; resumed without the limit, the run
-  // ends with the time series and the state of a run never interrupted, byte for byte.
+  // fills up) from the third on. Survives: the run stops (exit status 1) at that checkpoint with a
+  // message naming the file, the reason and the checkpoint to resume from (the one before); that
+  // checkpoint loads; resumed without the limit, the run ends with the time series and the state of
+  // a run never interrupted, byte for byte.
   const std::string dir = temp_dir("binary_full");
-  const std::int64_t interval = 500, end = start_ + 6000;
+  const std::int64_t interval = 400, end = start_ + 4000;
   ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), 0)
       << dem::read_file(dir + "/whole.log");
-  Simulation halfway(base());
-  halfway.advance(3000);
-  const rlim_t limit = halfway.checkpoint().size();  // later checkpoints hold more rows
+  // The checkpoints the run will write (the same scene text as the binary's: the same sizes); the
+  // limit lets the first two through and stops the first one that reaches it.
+  Config c = base();
+  c.out = dir + "/split";
+  c.checkpoint_interval = interval;
+  c.max_steps = end;
+  Simulation probe(c);
+  std::vector<std::pair<std::int64_t, std::size_t>> written;  // step, size
+  while (probe.step_index() < end) {
+    probe.advance(std::min(interval - probe.step_index() % interval, end - probe.step_index()));
+    written.emplace_back(probe.step_index(), probe.checkpoint().size());
+  }
+  ASSERT_GT(written.size(), 3u);
+  const rlim_t limit = std::max(written[0].second, written[1].second) + 1;
+  std::size_t fails = 2;
+  while (fails < written.size() && written[fails].second < limit) ++fails;
+  ASSERT_LT(fails, written.size()) << "no checkpoint outgrows the first two";
   const int status = wait_dem(start_dem(keys(dir + "/split", interval, end), dir + "/split.log", limit));
   const std::string log = dem::read_file(dir + "/split.log");
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << log;
@@ -393,9 +418,10 @@ TEST_F(Checkpoints, BinaryStopsAtAFailedCheckpointAndResumesBitIdentically) {
   const auto held = log.find("' holds step ");
   ASSERT_NE(held, std::string::npos) << log;
   EXPECT_TRUE(contains(log, "resume with --restart " + file)) << log;
+  EXPECT_TRUE(contains(log, "the run stops at step " + std::to_string(written[fails].first))) << log;
   const std::int64_t step = std::stoll(log.substr(held + 13));
+  EXPECT_EQ(step, written[fails - 1].first);
   EXPECT_EQ(step_of(file), step);
-  EXPECT_LT(step, end);
   EXPECT_FALSE(exists(file + ".tmp"));
   ASSERT_EQ(wait_dem(start_dem({"--restart", file}, dir + "/resume.log")), 0) << dem::read_file(dir + "/resume.log");
   EXPECT_TRUE(same_bytes(dem::read_file(dir + "/split/timeseries.csv.partial"),
@@ -418,13 +444,13 @@ TEST_F(Checkpoints, BinaryRefusesADamagedCheckpoint) {
 }
 
 TEST_F(Checkpoints, KilledProcessLeavesALoadableCheckpointAndResumesBitIdentically) {
-  // Breaks: SIGKILL of a running thmc_dem that writes a checkpoint every 200 steps, again and again:
+  // Breaks: SIGKILL of a running thmc_dem that writes a checkpoint every 150 steps, again and again:
   // while a checkpoint is being written (checkpoint.bin.tmp seen, 1st or 2nd write of the process)
   // and at times after the start (0 to 30 ms). Survives: after every kill checkpoint.bin loads and
   // is never older than before; the run resumed from it, to the end, has the same
   // timeseries.csv.partial and final state, byte for byte, as the run never interrupted.
   const std::string dir = temp_dir("kill");
-  const std::int64_t interval = 200, end = start_ + 5000;
+  const std::int64_t interval = 150, end = start_ + 3000;
   ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), 0)
       << dem::read_file(dir + "/whole.log");
   const std::string out = dir + "/killed", file = out + "/checkpoint.bin", tmp = file + ".tmp";
