@@ -1,7 +1,6 @@
 // Reference DEM: the test protocol (preparation, hydrate formation, IC / CTC / CSR), the rows of
 // the time series and the checkpoint format.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -82,7 +81,7 @@ struct Writer {
 // The bytes of one record as Writer writes it.
 template <class T> std::size_t wire_size() {
   Writer w;
-  (w)(T{});
+  w(T{});
   return w.bytes.size();
 }
 
@@ -196,12 +195,13 @@ std::size_t check_checkpoint(const std::string& b, const std::string& source) {
          " (written by another version of thmc_dem)");
   if (n < fmt::header_size)
     fail("truncated: " + std::to_string(n) + " bytes, shorter than the " + std::to_string(fmt::header_size) + "-byte header");
+  if (get<std::uint32_t>(b, fmt::byte_order_at) == 0x04030201u)  // the mark with its bytes swapped
+    fail("written on a machine of the other byte order");
   const std::uint32_t header_crc = fmt::crc32(b.data(), fmt::header_crc_at);
   if (get<std::uint32_t>(b, fmt::header_crc_at) != header_crc)
     fail("header checksum mismatch (stored " + hex(get<std::uint32_t>(b, fmt::header_crc_at)) + ", computed " +
          hex(header_crc) + "): the file is damaged");
-  if (get<std::uint32_t>(b, fmt::byte_order_at) != fmt::byte_order_mark)
-    fail("written on a machine of another byte order");
+  if (get<std::uint32_t>(b, fmt::byte_order_at) != fmt::byte_order_mark) fail("byte-order mark damaged");
   if (get<std::uint32_t>(b, fmt::header_size_at) != fmt::header_size)
     fail("header of " + std::to_string(get<std::uint32_t>(b, fmt::header_size_at)) + " bytes, expected " +
          std::to_string(fmt::header_size));

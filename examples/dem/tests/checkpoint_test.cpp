@@ -282,6 +282,10 @@ TEST_F(Checkpoints, OtherVersionIsRefusedAndNamed) {
   reseal_header(records);
   EXPECT_TRUE(contains(refusal(sim, records, "records.bin"), "record layout"));
 
+  std::string swapped = b;  // the header of a machine of the other byte order
+  std::reverse(swapped.begin() + fmt::byte_order_at, swapped.begin() + fmt::byte_order_at + 4);
+  EXPECT_TRUE(contains(refusal(sim, swapped, "swapped.bin"), "written on a machine of the other byte order"));
+
   EXPECT_TRUE(contains(refusal(sim, "not a checkpoint at all", "text.bin"), "not a thmc_dem checkpoint (bad magic)"));
 }
 
