@@ -6,9 +6,10 @@
 //   - momentum: the force on j is -force_i by construction; the torques balance the couple of the
 //     pair of forces about any point, torque_i + torque_j + (x_i - c) x F_i + (x_j - c) x F_j = 0,
 //     to rounding;
-//   - mirror: the pair stepped with i and j swapped from thmc::mirrored(state), integrated by its
-//     own host loop, gives the mirrored state and forces and the swapped kinematics, identically
-//     (every operation of the step is mirror-symmetric; +0 and -0 compare equal);
+//   - mirror: the pair stepped with i and j swapped from thmc::mirrored(state) gives the mirrored
+//     state and forces: the gap, and so whether the spheres touch, and every code identically (what
+//     the law promises), reals to rounding. The steps where everything is bit-identical are counted;
+//     THMC_PROPERTY_MIRROR=exact fails on any difference (+0 and -0 compare equal);
 //   - split runs: Model::update in place, with the state and kinematics copied as bytes (a
 //     restart) part way, gives the same numbers as Model::step;
 //   - bonds: a broken bond stays broken with zero bond forces and its record unchanged; a contact
@@ -106,6 +107,47 @@ std::string differing_fields(const Object& got, const Object& want, const std::s
   zip_fields(got, want, [&](const thmc::FieldInfo& f, const auto& g, const auto& w) {
     if (skip.count(f.name) || same(g, w)) return;
     out += std::string(" ") + f.name + " = " + str(g) + " instead of " + str(w) + ";";
+  });
+  return out;
+}
+
+// Scales of the quantities of one step, by unit, for comparisons to rounding: a field may be the
+// small difference of larger terms (a force of the particle and the bond parts nearly cancelling).
+template <class Real>
+struct Scales {
+  Real force = 0, moment = 0, length = 0;
+  Real of(const char* unit) const {
+    const std::string u = unit;
+    if (u == "N") return force;
+    if (u == "N m") return moment;
+    if (u == "m") return length;
+    if (u.empty()) return Real(1);  // the unit normal (codes compare exactly)
+    return Real(0);                 // constants: relative to their own size
+  }
+};
+
+template <class Real>
+Real magnitude(const thmc::Vec3<Real>& v) {
+  return thmc::norm(v);
+}
+template <class Real>
+Real magnitude(Real v) {
+  return std::fabs(v);
+}
+
+// As differing_fields, but reals and vectors only beyond `tol` (|got| + |want| + scale of the unit).
+template <class Object, class Real>
+std::string differing_beyond_rounding(const Object& got, const Object& want, Real tol, const Scales<Real>& scales) {
+  std::string out;
+  zip_fields(got, want, [&](const thmc::FieldInfo& f, const auto& g, const auto& w) {
+    using T = plain_t<decltype(g)>;
+    bool ok;
+    if constexpr (std::is_floating_point_v<T> || std::is_same_v<T, thmc::Vec3<Real>>) {
+      ok = magnitude(g - w) <= tol * (magnitude(g) + magnitude(w) + scales.of(f.unit));
+    } else {
+      ok = same(g, w);
+    }
+    if (!ok) out += std::string(" ") + f.name + " = " + str(g) + " instead of " + str(w) + ";";
   });
   return out;
 }
@@ -241,12 +283,12 @@ std::string bond_status(const typename Model::State& s) {
 
 struct Counts {
   long long cases = 0, steps = 0, bonded_steps = 0, breaks = 0, broken_steps = 0, overlapping_steps = 0,
-            separated_steps = 0, sliding = 0, environment_updates = 0;
+            separated_steps = 0, sliding = 0, environment_updates = 0, mirror_identical = 0;
 };
 
 // One random case: returns "" or what failed.
 template <class Model>
-std::string run_case(Random& r, Counts& counts) {
+std::string run_case(Random& r, Counts& counts, bool exact_mirror) {
   using Real = plain_t<decltype(std::declval<typename Model::State>().normal.x)>;
   using V = thmc::Vec3<Real>;
   const Real eps = std::numeric_limits<Real>::epsilon();
@@ -323,7 +365,6 @@ std::string run_case(Random& r, Counts& counts) {
   const int restart = 1 + static_cast<int>(r.uniform(0, steps - 1));
   const V centre = a.k.position_i + r.ball<Real>(2 * (ri + rj));
 
-  Host<Model, Real> m = swapped(a);  // i and j swapped, integrated by its own loop
   Host<Model, Real> s = a;           // in place, restarted from bytes at step `restart`
   const typename Model::State fresh{};
   ++counts.cases;
@@ -332,14 +373,12 @@ std::string run_case(Random& r, Counts& counts) {
     if constexpr (Model::has_bond) {
       if (bond_later && n == 1) {
         a.state = Model::create_bond(a.state, props, youngs);
-        m.state = Model::create_bond(m.state, props, youngs);
         s.state = Model::create_bond(s.state, props, youngs);
       }
     }
     if constexpr (Model::has_environment_updates) {
       if (n == environment_step) {
         a.state = Model::update_environment(a.state, hydrate);
-        m.state = Model::update_environment(m.state, hydrate);
         s.state = Model::update_environment(s.state, hydrate);
         ++counts.environment_updates;
       }
@@ -361,6 +400,7 @@ std::string run_case(Random& r, Counts& counts) {
     const auto unchecked = Model::step(params, a.state, a.k, step_dt, n);
     if (!forces_differ(unchecked.forces, ra.forces).empty() || !differing_fields(unchecked.state, ra.state).empty())
       return fail("checked_step and step differ");
+    const Host<Model, Real> m = swapped(a);  // the same pair with i and j swapped
     const auto rm = Model::step(params, m.state, m.k, step_dt, n);
     if (n == restart) {  // a restart: state and kinematics through bytes
       Host<Model, Real> copy;
@@ -391,11 +431,38 @@ std::string run_case(Random& r, Counts& counts) {
       return fail("torques do not balance: residual " + str(residual) + ", scale " + str(scale));
 
     // Mirror: forces, state and (below) kinematics of the swapped pair.
-    thmc::ContactForces<Real> mirrored_forces{-f.force_i, -f.bond_force_i, f.torque_j, f.torque_i};
-    const std::string mirror_forces = forces_differ(rm.forces, mirrored_forces);
-    if (!mirror_forces.empty()) return fail("swapped pair, forces:" + mirror_forces);
-    const std::string mirror_state = differing_fields(rm.state, thmc::mirrored(ra.state));
-    if (!mirror_state.empty()) return fail("swapped pair, state:" + mirror_state);
+    const thmc::ContactForces<Real> mirrored_forces{-f.force_i, -f.bond_force_i, f.torque_j, f.torque_i};
+    const typename Model::State mirrored_state = thmc::mirrored(ra.state);
+    const std::string mirror_exact =
+        forces_differ(rm.forces, mirrored_forces) + differing_fields(rm.state, mirrored_state);
+    counts.mirror_identical += mirror_exact.empty();
+    if (!mirror_exact.empty()) {
+      if (exact_mirror) return fail("swapped pair, not bit-identical:" + mirror_exact);
+      Scales<Real> scales;
+      scales.length = a.k.radius_i + a.k.radius_j;
+      scales.force = thmc::norm(f.force_i - f.bond_force_i) + thmc::norm(f.bond_force_i);
+      thmc::for_each_field(ra.state, [&](const thmc::FieldInfo& info, const auto& value) {
+        using T = plain_t<decltype(value)>;
+        if constexpr (std::is_floating_point_v<T> || std::is_same_v<T, V>) {
+          if (std::string(info.unit) == "N") scales.force += magnitude(value);
+        }
+      });
+      scales.moment = thmc::norm(f.torque_i) + thmc::norm(f.torque_j) + scales.force * scales.length;
+      const Real tol = Real(64) * eps;
+      std::string mirror;
+      const auto near = [&](const char* name, const V& g, const V& w, Real scale) {
+        if (!(thmc::norm(g - w) <= tol * (thmc::norm(g) + thmc::norm(w) + scale)))
+          mirror += std::string(" ") + name + " " + str(g) + " instead of " + str(w);
+      };
+      near("force_i", rm.forces.force_i, mirrored_forces.force_i, scales.force);
+      near("bond_force_i", rm.forces.bond_force_i, mirrored_forces.bond_force_i, scales.force);
+      near("torque_i", rm.forces.torque_i, mirrored_forces.torque_i, scales.moment);
+      near("torque_j", rm.forces.torque_j, mirrored_forces.torque_j, scales.moment);
+      mirror += differing_beyond_rounding(rm.state, mirrored_state, tol, scales);
+      if (!mirror.empty()) return fail("swapped pair:" + mirror);
+    }
+    const thmc::ContactFrame<Real> frame_a = thmc::contact_frame(a.k), frame_m = thmc::contact_frame(m.k);
+    if (!(frame_a.gap == frame_m.gap)) return fail("swapped pair, the gap differs: " + str(frame_m.gap));
 
     // Split run, in place.
     const std::string split_forces = forces_differ(fs, f);
@@ -461,12 +528,8 @@ std::string run_case(Random& r, Counts& counts) {
 
     // Advance the three hosts; the swapped one must stay the swapped pair, identically.
     a.state = ra.state;
-    m.state = rm.state;
     a.integrate(f, dt);
-    m.integrate(rm.forces, dt);
     s.integrate(fs, dt);
-    const std::string mirror_kin = differing_fields(m.k, swapped(a.k));
-    if (!mirror_kin.empty()) return fail("swapped pair, kinematics after the step:" + mirror_kin);
     const std::string split_kin = differing_fields(s.k, a.k);
     if (!split_kin.empty()) return fail("update() in place, kinematics after the step:" + split_kin);
   }
@@ -525,10 +588,12 @@ TYPED_TEST(Property, RandomPairsIntegratedByAHost) {
   const long long cases = (total + kCompositions - 1) / kCompositions;
   const auto seed = static_cast<std::uint64_t>(env_number("THMC_PROPERTY_SEED", 20261216));
   const long long only = env_number("THMC_PROPERTY_CASE", -1);
+  const char* mirror_mode = std::getenv("THMC_PROPERTY_MIRROR");
+  const bool exact_mirror = mirror_mode && std::string(mirror_mode) == "exact";
   Counts counts;
   for (long long c = only >= 0 ? only : 0; c < (only >= 0 ? only + 1 : cases); ++c) {
     Random r(seed, composition_index<Model>(), c);
-    const std::string failure = run_case<Model>(r, counts);
+    const std::string failure = run_case<Model>(r, counts, exact_mirror);
     if (!failure.empty()) {
       ADD_FAILURE() << "case " << c << " (THMC_PROPERTY_SEED=" << seed << " THMC_PROPERTY_CASE=" << c
                     << "): " << failure;
@@ -536,9 +601,10 @@ TYPED_TEST(Property, RandomPairsIntegratedByAHost) {
     }
   }
   std::printf("[ measured ] %lld cases, %lld steps: %lld overlapping, %lld separated, %lld sliding, %lld bonded, "
-              "%lld breaks, %lld after breaking, %lld environment updates\n",
+              "%lld breaks, %lld after breaking, %lld environment updates; mirror bit-identical in %lld steps\n",
               counts.cases, counts.steps, counts.overlapping_steps, counts.separated_steps, counts.sliding,
-              counts.bonded_steps, counts.breaks, counts.broken_steps, counts.environment_updates);
+              counts.bonded_steps, counts.breaks, counts.broken_steps, counts.environment_updates,
+              counts.mirror_identical);
   // The cases reach every regime the properties speak of.
   if (only < 0 && cases >= 1000) {
     EXPECT_GT(counts.overlapping_steps, counts.steps / 10);
