@@ -394,7 +394,7 @@ TEST_F(Checkpoints, BinaryStopsAtAFailedCheckpointAndResumesBitIdentically) {
   // checkpoint loads; resumed without the limit, the run ends with the time series and the state of
   // a run never interrupted, byte for byte.
   const std::string dir = temp_dir("binary_full");
-  const std::int64_t interval = 400, end = start_ + 4000;
+  const std::int64_t interval = 200, end = start_ + 2400;
   ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), 0)
       << dem::read_file(dir + "/whole.log");
   // The checkpoints the run will write (the same scene text as the binary's: the same sizes); the
@@ -448,13 +448,13 @@ TEST_F(Checkpoints, BinaryRefusesADamagedCheckpoint) {
 }
 
 TEST_F(Checkpoints, KilledProcessLeavesALoadableCheckpointAndResumesBitIdentically) {
-  // Breaks: SIGKILL of a running thmc_dem that writes a checkpoint every 150 steps, again and again:
+  // Breaks: SIGKILL of a running thmc_dem that writes a checkpoint every 100 steps, again and again:
   // while a checkpoint is being written (checkpoint.bin.tmp seen, 1st or 2nd write of the process)
   // and at times after the start (0 to 30 ms). Survives: after every kill checkpoint.bin loads and
   // is never older than before; the run resumed from it, to the end, has the same
   // timeseries.csv.partial and final state, byte for byte, as the run never interrupted.
   const std::string dir = temp_dir("kill");
-  const std::int64_t interval = 150, end = start_ + 3000;
+  const std::int64_t interval = 100, end = start_ + 2000;
   ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), 0)
       << dem::read_file(dir + "/whole.log");
   const std::string out = dir + "/killed", file = out + "/checkpoint.bin", tmp = file + ".tmp";
