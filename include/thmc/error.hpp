@@ -91,5 +91,24 @@ void require_in_range(const char* parameter, Real value, Real lo, Real hi, const
   }
 }
 
+/// Arguments that pass their own checks can still lie beyond the range where a result is
+/// representable (a product that overflows, a quotient of underflowed values): the checked layer
+/// then throws instead of returning an infinity or a NaN.
+template <class Real>
+void require_finite_result(const char* function, Real result) {
+  if (!std::isfinite(result)) {
+    const std::string name = std::string("result of ") + function;
+    throw_invalid(name.c_str(), result, "",
+                  "must be finite: the arguments lie beyond the range where it is representable");
+  }
+}
+
+/// `result`, after require_finite_result.
+template <class Real>
+Real finite_result(const char* function, Real result) {
+  require_finite_result(function, result);
+  return result;
+}
+
 }  // namespace detail
 }  // namespace thmc

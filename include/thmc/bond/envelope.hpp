@@ -188,7 +188,10 @@ BondResistances<Real> bond_resistances(Real tensile_strength, Real compressive_s
   detail::require_non_negative("tensile_strength", tensile_strength, "Pa");
   detail::require_non_negative("compressive_strength", compressive_strength, "Pa");
   detail::require_non_negative("bond_radius", bond_radius, "m");
-  return unchecked::bond_resistances(tensile_strength, compressive_strength, bond_radius);
+  const BondResistances<Real> r = unchecked::bond_resistances(tensile_strength, compressive_strength, bond_radius);
+  detail::require_finite_result("bond_resistances (tensile)", r.tensile);
+  detail::require_finite_result("bond_resistances (compressive)", r.compressive);
+  return r;
 }
 
 /// Checked S of eqs. 7-9 (N^2).
@@ -196,7 +199,7 @@ template <class Real>
 Real envelope_discriminant(Real normal_force, const BondResistances<Real>& r) {
   detail::require_finite("normal_bond_force", normal_force, "N");
   detail::require_valid_resistances(r);
-  return unchecked::envelope_discriminant(normal_force, r);
+  return detail::finite_result("envelope_discriminant", unchecked::envelope_discriminant(normal_force, r));
 }
 
 /// Checked eq. 7 (N).
@@ -204,7 +207,7 @@ template <class Real>
 Real shear_resistance(Real normal_force, const BondResistances<Real>& r) {
   detail::require_finite("normal_bond_force", normal_force, "N");
   detail::require_valid_resistances(r);
-  return unchecked::shear_resistance(normal_force, r);
+  return detail::finite_result("shear_resistance", unchecked::shear_resistance(normal_force, r));
 }
 
 /// Checked eq. 8 (N m).
@@ -212,7 +215,7 @@ template <class Real>
 Real rolling_resistance(Real normal_force, const BondResistances<Real>& r) {
   detail::require_finite("normal_bond_force", normal_force, "N");
   detail::require_valid_resistances(r);
-  return unchecked::rolling_resistance(normal_force, r);
+  return detail::finite_result("rolling_resistance", unchecked::rolling_resistance(normal_force, r));
 }
 
 /// Checked eq. 9 (N m).
@@ -220,7 +223,7 @@ template <class Real>
 Real twisting_resistance(Real normal_force, const BondResistances<Real>& r) {
   detail::require_finite("normal_bond_force", normal_force, "N");
   detail::require_valid_resistances(r);
-  return unchecked::twisting_resistance(normal_force, r);
+  return detail::finite_result("twisting_resistance", unchecked::twisting_resistance(normal_force, r));
 }
 
 /// Checked eq. 5 on magnitudes (N, N m, N m).

@@ -173,7 +173,7 @@ Real bond_radius(Real r1, Real r2, Real lambda) {
   detail::require_positive("r1", r1, "m");
   detail::require_positive("r2", r2, "m");
   detail::require_radius_multiplier(lambda);
-  return unchecked::bond_radius(r1, r2, lambda);
+  return detail::finite_result("bond_radius", unchecked::bond_radius(r1, r2, lambda));
 }
 
 template <class Real>
@@ -181,55 +181,60 @@ Real bond_width(Real r1, Real r2, Real lambda) {
   detail::require_positive("r1", r1, "m");
   detail::require_positive("r2", r2, "m");
   detail::require_radius_multiplier(lambda);
-  return unchecked::bond_width(r1, r2, lambda);
+  return detail::finite_result("bond_width", unchecked::bond_width(r1, r2, lambda));
 }
 
 template <class Real>
 Real cap_height(Real r, Real bond_radius) {
   detail::require_positive("r", r, "m");
   detail::require_in_range("bond_radius", bond_radius, Real(0), r, "m");
-  return unchecked::cap_height(r, bond_radius);
+  return detail::finite_result("cap_height", unchecked::cap_height(r, bond_radius));
 }
 
 template <class Real>
 Real lens_cap_height(Real r_own, Real r_other, Real gap) {
   detail::require_particle_pair("r_own", r_own, "r_other", r_other, "gap", gap);
-  return unchecked::lens_cap_height(r_own, r_other, gap);
+  return detail::finite_result("lens_cap_height", unchecked::lens_cap_height(r_own, r_other, gap));
 }
 
 template <class Real>
 Real equivalent_diameter(Real r1, Real r2) {
   detail::require_positive("r1", r1, "m");
   detail::require_positive("r2", r2, "m");
-  return unchecked::equivalent_diameter(r1, r2);
+  return detail::finite_result("equivalent_diameter", unchecked::equivalent_diameter(r1, r2));
 }
 
 template <class Real>
 Real slenderness(Real gap, Real bond_width) {
   detail::require_finite("gap", gap, "m");
   detail::require_positive("bond_width", bond_width, "m");
-  return unchecked::slenderness(gap, bond_width);
+  return detail::finite_result("slenderness", unchecked::slenderness(gap, bond_width));
 }
 
 template <class Real>
 Real diameter_ratio(Real equivalent_diameter, Real bond_width) {
   detail::require_positive("equivalent_diameter", equivalent_diameter, "m");
   detail::require_positive("bond_width", bond_width, "m");
-  return unchecked::diameter_ratio(equivalent_diameter, bond_width);
+  return detail::finite_result("diameter_ratio", unchecked::diameter_ratio(equivalent_diameter, bond_width));
 }
 
 template <class Real>
 BondGeometry<Real> bond_geometry(Real r1, Real r2, Real gap, Real lambda) {
   detail::require_particle_pair("r1", r1, "r2", r2, "gap", gap);
   detail::require_radius_multiplier(lambda);
-  return unchecked::bond_geometry(r1, r2, gap, lambda);
+  const BondGeometry<Real> b = unchecked::bond_geometry(r1, r2, gap, lambda);
+  const Real fields[] = {b.bond_radius,       b.bond_width,        b.cap_height_1,    b.cap_height_2,
+                         b.lens_cap_height_1, b.lens_cap_height_2, b.centre_distance, b.rim_height,
+                         b.equivalent_diameter, b.slenderness,     b.diameter_ratio};
+  for (const Real f : fields) detail::require_finite_result("bond_geometry", f);
+  return b;
 }
 
 template <class Real>
 Real hydrate_volume(Real r1, Real r2, Real gap, Real lambda) {
   detail::require_particle_pair("r1", r1, "r2", r2, "gap", gap);
   detail::require_radius_multiplier(lambda);
-  return unchecked::hydrate_volume(r1, r2, gap, lambda);
+  return detail::finite_result("hydrate_volume", unchecked::hydrate_volume(r1, r2, gap, lambda));
 }
 
 template <class Real>

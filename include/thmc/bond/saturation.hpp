@@ -204,7 +204,11 @@ SaturationResult<Real> hydrate_saturation(ForwardIt first, ForwardIt last, Real 
   detail::require_positive("void_volume", void_volume, "m^3");
   detail::require_radius_multiplier(lambda);
   detail::require_non_negative("m_cri", critical_slenderness, "");
-  return unchecked::hydrate_saturation(first, last, void_volume, lambda, critical_slenderness);
+  const SaturationResult<Real> s =
+      unchecked::hydrate_saturation(first, last, void_volume, lambda, critical_slenderness);
+  detail::require_finite_result("hydrate_saturation (hydrate_volume)", s.hydrate_volume);
+  detail::require_finite_result("hydrate_saturation (saturation)", s.saturation);
+  return s;
 }
 
 template <class Real, class Range>
@@ -236,6 +240,9 @@ RadiusMultiplierResult<Real> solve_radius_multiplier(ForwardIt first, ForwardIt 
        << r.bonded_pairs << " bonded pairs, void_volume = " << void_volume << " m^3)";
     detail::throw_invalid("target_saturation", target_saturation, "", os.str());
   }
+  detail::require_finite_result("solve_radius_multiplier (achieved_saturation)", r.achieved_saturation);
+  detail::require_finite_result("solve_radius_multiplier (saturation_below)", r.saturation_below);
+  detail::require_finite_result("solve_radius_multiplier (saturation_above)", r.saturation_above);
   return r;
 }
 

@@ -447,6 +447,17 @@ void require_stiffness_shape(Real n, Real m) {
   require_positive("m", m, "");
 }
 
+/// The stiffness integrals divide by the summed cap heights h1 + h2 ~ R_b^2 / r: a lambda so small
+/// that they underflow to 0 (R_b below about 1e-154 r in double) has no representable bond.
+template <class Real>
+void require_resolvable_bond(Real r1, Real r2, Real lambda) {
+  const Real rb = unchecked::bond_radius(r1, r2, lambda);
+  const Real p = unchecked::cap_height(r1, rb) + unchecked::cap_height(r2, rb);
+  if (!(p > Real(0) && std::isfinite(p)))
+    throw_invalid("lambda", lambda, "",
+                  "must be large enough that the bond's cap heights lambda^2 r / 2 do not underflow");
+}
+
 template <class Real>
 void require_bond_stiffness_inputs(Real E_b, Real nu_b, Real r1, Real r2, Real gap, Real lambda, Real m_floor) {
   require_positive("E_b", E_b, "Pa");
@@ -456,6 +467,16 @@ void require_bond_stiffness_inputs(Real E_b, Real nu_b, Real r1, Real r2, Real g
   require_finite("gap", gap, "m");
   require_in_range("lambda", lambda, Real(0), Real(1), "", /*lo_open=*/true);
   require_positive("m_floor", m_floor, "");
+  require_resolvable_bond(r1, r2, lambda);
+}
+
+template <class Real>
+BondStiffness<Real> finite_stiffness(const char* function, const BondStiffness<Real>& k) {
+  require_finite_result(function, k.normal);
+  require_finite_result(function, k.shear);
+  require_finite_result(function, k.rolling);
+  require_finite_result(function, k.twisting);
+  return k;
 }
 
 }  // namespace detail
@@ -463,46 +484,49 @@ void require_bond_stiffness_inputs(Real E_b, Real nu_b, Real r1, Real r2, Real g
 template <class Real>
 Real normal_stiffness_factor(Real n, Real m) {
   detail::require_stiffness_shape(n, m);
-  return unchecked::normal_stiffness_factor(n, m);
+  return detail::finite_result("normal_stiffness_factor", unchecked::normal_stiffness_factor(n, m));
 }
 
 template <class Real>
 Real rolling_stiffness_factor(Real n, Real m) {
   detail::require_stiffness_shape(n, m);
-  return unchecked::rolling_stiffness_factor(n, m);
+  return detail::finite_result("rolling_stiffness_factor", unchecked::rolling_stiffness_factor(n, m));
 }
 
 template <class Real>
 Real normal_stiffness_factor_paper_form(Real n, Real m) {
   detail::require_stiffness_shape(n, m);
-  return unchecked::normal_stiffness_factor_paper_form(n, m);
+  return detail::finite_result("normal_stiffness_factor_paper_form",
+                               unchecked::normal_stiffness_factor_paper_form(n, m));
 }
 
 template <class Real>
 Real rolling_stiffness_factor_paper_form(Real n, Real m) {
   detail::require_stiffness_shape(n, m);
-  return unchecked::rolling_stiffness_factor_paper_form(n, m);
+  return detail::finite_result("rolling_stiffness_factor_paper_form",
+                               unchecked::rolling_stiffness_factor_paper_form(n, m));
 }
 
 template <class Real>
 Real bond_shear_stiffness(Real normal_stiffness, Real nu_b) {
   detail::require_non_negative("normal_stiffness", normal_stiffness, "N/m");
   detail::require_in_range("nu_b", nu_b, Real(-1), Real(0.5), "", /*lo_open=*/true);
-  return unchecked::bond_shear_stiffness(normal_stiffness, nu_b);
+  return detail::finite_result("bond_shear_stiffness", unchecked::bond_shear_stiffness(normal_stiffness, nu_b));
 }
 
 template <class Real>
 Real bond_twisting_stiffness(Real rolling_stiffness, Real nu_b) {
   detail::require_non_negative("rolling_stiffness", rolling_stiffness, "N m/rad");
   detail::require_in_range("nu_b", nu_b, Real(-1), Real(0.5), "", /*lo_open=*/true);
-  return unchecked::bond_twisting_stiffness(rolling_stiffness, nu_b);
+  return detail::finite_result("bond_twisting_stiffness", unchecked::bond_twisting_stiffness(rolling_stiffness, nu_b));
 }
 
 template <class Real>
 BondStiffness<Real> bond_stiffness(Real E_b, Real nu_b, Real r1, Real r2, Real gap, Real lambda,
                                    Real m_floor = default_slenderness_floor<Real>()) {
   detail::require_bond_stiffness_inputs(E_b, nu_b, r1, r2, gap, lambda, m_floor);
-  return unchecked::bond_stiffness(E_b, nu_b, r1, r2, gap, lambda, m_floor);
+  return detail::finite_stiffness("bond_stiffness",
+                                  unchecked::bond_stiffness(E_b, nu_b, r1, r2, gap, lambda, m_floor));
 }
 
 template <class Real, int K>
@@ -515,7 +539,9 @@ BondStiffness<Real> bond_stiffness_gauss_legendre(const GaussLegendreRule<Real, 
                                                   Real r2, Real gap, Real lambda,
                                                   Real m_floor = default_slenderness_floor<Real>()) {
   detail::require_bond_stiffness_inputs(E_b, nu_b, r1, r2, gap, lambda, m_floor);
-  return unchecked::bond_stiffness_gauss_legendre(rule, E_b, nu_b, r1, r2, gap, lambda, m_floor);
+  return detail::finite_stiffness(
+      "bond_stiffness_gauss_legendre",
+      unchecked::bond_stiffness_gauss_legendre(rule, E_b, nu_b, r1, r2, gap, lambda, m_floor));
 }
 
 }  // namespace thmc

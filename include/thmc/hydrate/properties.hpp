@@ -72,7 +72,12 @@ HydrateProperties<Real> hydrate_properties(const Environment<Real>& env,
   detail::require_size_effect(options.size_effect);
   if (options.size_effect.kind == SizeEffectKind::weibull)
     detail::require_positive("bond volume", bond_volume, "m^3");
-  return unchecked::hydrate_properties(env, options, bond_volume);
+  const HydrateProperties<Real> h = unchecked::hydrate_properties(env, options, bond_volume);
+  detail::require_finite_result("hydrate_properties (youngs_modulus)", h.youngs_modulus);
+  detail::require_finite_result("hydrate_properties (compressive_strength)", h.compressive_strength);
+  detail::require_finite_result("hydrate_properties (tensile_strength)", h.tensile_strength);
+  detail::require_finite_result("hydrate_properties (stability_distance)", h.stability_distance);
+  return h;
 }
 
 }  // namespace thmc

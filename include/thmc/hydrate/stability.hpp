@@ -134,7 +134,9 @@ Stability<Real> stability(Real temperature, Real pressure, Real salinity,
                           Normalisation normalisation = Normalisation::published) {
   detail::require_state(temperature, pressure, salinity);
   detail::require_normalisation(normalisation);
-  return unchecked::stability(temperature, pressure, salinity, normalisation);
+  const Stability<Real> s = unchecked::stability(temperature, pressure, salinity, normalisation);
+  detail::require_finite_result("stability", s.distance);  // L grows as 1/T: overflows for T near 0
+  return s;
 }
 
 /// Stability distance L [-] (eqs. 21/22). Checked.

@@ -65,6 +65,9 @@ THMC_HD inline WrightOmega<Real> wright_omega_solve(Real xi) noexcept {
   } else {
     const Real l = std::log(xi);
     w = xi - l + l / xi;
+    // Beyond 1/eps the next term of the series, l (l - 2) / (2 xi^2), is below rounding of w, and
+    // the iteration's q ~ 4 xi would overflow near the largest finite xi: w is the answer.
+    if (xi > Real(1) / eps) return {w, 0, true};
   }
   const Real stop = Real(0.125L) * std::sqrt(std::sqrt(eps));
   for (int n = 1; n <= 16; ++n) {
@@ -231,21 +234,21 @@ inline void require_tensile_solver(TensileSolver solver) {
 template <class Real>
 Real wright_omega(Real xi) {
   detail::require_finite("xi", xi, "");
-  return unchecked::wright_omega(xi);
+  return detail::finite_result("wright_omega", unchecked::wright_omega(xi));
 }
 
 /// q_max = 69.38 MPa L [Pa] (eq. 16). Checked.
 template <class Real>
 Real peak_deviator_stress(Real stability_distance) {
   detail::require_non_negative("stability distance L", stability_distance, "");
-  return unchecked::peak_deviator_stress(stability_distance);
+  return detail::finite_result("peak_deviator_stress", unchecked::peak_deviator_stress(stability_distance));
 }
 
 /// E50 = 888.78 MPa L + 150.49 MPa [Pa] (eq. 17). Checked.
 template <class Real>
 Real secant_modulus(Real stability_distance) {
   detail::require_non_negative("stability distance L", stability_distance, "");
-  return unchecked::secant_modulus(stability_distance);
+  return detail::finite_result("secant_modulus", unchecked::secant_modulus(stability_distance));
 }
 
 /// sigma_c [Pa] (eq. 23). Checked.
@@ -253,7 +256,8 @@ template <class Real>
 Real compressive_strength(Real temperature, Real pressure, Real salinity, Real alpha_s,
                           Normalisation normalisation = Normalisation::published) {
   detail::require_strength_inputs(temperature, pressure, salinity, alpha_s, normalisation);
-  return unchecked::compressive_strength(temperature, pressure, salinity, alpha_s, normalisation);
+  return detail::finite_result("compressive_strength", unchecked::compressive_strength(temperature, pressure, salinity,
+                                                                                  alpha_s, normalisation));
 }
 
 /// sigma_t, s and the solver's work (eq. 23). Checked.
@@ -263,7 +267,11 @@ TensileSolution<Real> solve_tensile_strength(Real temperature, Real pressure, Re
                                              TensileSolver solver = TensileSolver::closed_form) {
   detail::require_strength_inputs(temperature, pressure, salinity, alpha_s, normalisation);
   detail::require_tensile_solver(solver);
-  return unchecked::solve_tensile_strength(temperature, pressure, salinity, alpha_s, normalisation, solver);
+  const TensileSolution<Real> s =
+      unchecked::solve_tensile_strength(temperature, pressure, salinity, alpha_s, normalisation, solver);
+  detail::require_finite_result("solve_tensile_strength", s.tensile_strength);
+  detail::require_finite_result("solve_tensile_strength", s.failure_stress);
+  return s;
 }
 
 /// sigma_t [Pa] (eq. 23), closed form. Checked.
@@ -271,7 +279,8 @@ template <class Real>
 Real tensile_strength(Real temperature, Real pressure, Real salinity, Real alpha_s,
                       Normalisation normalisation = Normalisation::published) {
   detail::require_strength_inputs(temperature, pressure, salinity, alpha_s, normalisation);
-  return unchecked::tensile_strength(temperature, pressure, salinity, alpha_s, normalisation);
+  return detail::finite_result("tensile_strength",
+                               unchecked::tensile_strength(temperature, pressure, salinity, alpha_s, normalisation));
 }
 
 }  // namespace thmc

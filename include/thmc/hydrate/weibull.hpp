@@ -90,7 +90,8 @@ Real weibull_strength_ratio(Real reference_volume, Real volume, Real weibull_mod
   detail::require_positive("reference volume v_ref", reference_volume, "m^3");
   detail::require_positive("volume v", volume, "m^3");
   detail::require_positive("Weibull modulus m", weibull_modulus, "");
-  return unchecked::weibull_strength_ratio(reference_volume, volume, weibull_modulus);
+  return detail::finite_result("weibull_strength_ratio",
+                               unchecked::weibull_strength_ratio(reference_volume, volume, weibull_modulus));
 }
 
 /// m from a strength ratio (inverse of eq. 24) [-]. Checked: the result must be a finite m > 0.
@@ -133,7 +134,7 @@ template <class Real>
 Real alpha_s(const SizeEffect<Real>& effect, Real bond_volume) {
   detail::require_size_effect(effect);
   if (effect.kind == SizeEffectKind::weibull) detail::require_positive("bond volume", bond_volume, "m^3");
-  return unchecked::alpha_s(effect, bond_volume);
+  return detail::finite_result("alpha_s", unchecked::alpha_s(effect, bond_volume));
 }
 
 }  // namespace thmc
