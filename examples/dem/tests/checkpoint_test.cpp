@@ -405,15 +405,15 @@ TEST_F(Checkpoints, BinaryStopsAtAFailedCheckpointAndResumesBitIdentically) {
   c.max_steps = end;
   Simulation probe(c);
   std::vector<std::pair<std::int64_t, std::size_t>> written;  // step, size
-  while (probe.step_index() < end) {
+  rlim_t limit = 0;
+  std::size_t fails = 0;
+  while (probe.step_index() < end && fails == 0) {
     probe.advance(std::min(interval - probe.step_index() % interval, end - probe.step_index()));
     written.emplace_back(probe.step_index(), probe.checkpoint().size());
+    if (written.size() == 2) limit = std::max(written[0].second, written[1].second) + 1;
+    if (written.size() > 2 && written.back().second >= limit) fails = written.size() - 1;
   }
-  ASSERT_GT(written.size(), 3u);
-  const rlim_t limit = std::max(written[0].second, written[1].second) + 1;
-  std::size_t fails = 2;
-  while (fails < written.size() && written[fails].second < limit) ++fails;
-  ASSERT_LT(fails, written.size()) << "no checkpoint outgrows the first two";
+  ASSERT_GT(fails, 0u) << "no checkpoint outgrows the first two";
   const int status = wait_dem(start_dem(keys(dir + "/split", interval, end), dir + "/split.log", limit));
   const std::string log = dem::read_file(dir + "/split.log");
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << log;
