@@ -54,15 +54,15 @@ template <class Model>
 std::vector<std::string> expected_fields();
 template <>
 std::vector<std::string> expected_fields<Plain>() {
-  return {"normal", "particle_shear_force"};
+  return {"normal", "gap", "particle_shear_force"};
 }
 template <>
 std::vector<std::string> expected_fields<ParticleOnly>() {
-  return {"normal", "particle_shear_force", "particle_rolling_moment", "particle_twisting_moment"};
+  return {"normal", "gap", "particle_shear_force", "particle_rolling_moment", "particle_twisting_moment"};
 }
 template <>
 std::vector<std::string> expected_fields<BondOnly>() {
-  return concat({"normal", "particle_shear_force"}, kBondCore);
+  return concat({"normal", "gap", "particle_shear_force"}, kBondCore);
 }
 template <>
 std::vector<std::string> expected_fields<Full>() {

@@ -196,12 +196,13 @@ TEST(BondEvent, TensionAndShearBreakagesAreReportedOnceAndCounted) {
   ASSERT_EQ(tension.events, 1);
   EXPECT_EQ(tension.event.side, thmc::FailureSide::tension);
   EXPECT_EQ(tension.event.term, thmc::FailureTerm::normal);
-  // F_n,b before the failing step: -K_nb v dt n (tension negative), just below R_nt in magnitude.
+  // F_n,b before the failing step n: -K_nb v dt (n - 1) (the first call records the gap; tension
+  // negative), just below R_nt in magnitude.
   EXPECT_LT(tension.event.normal_force, 0.0);
   EXPECT_GT(tension.event.normal_force, -b.tensile_resistance);
-  EXPECT_NEAR(tension.event.normal_force, -b.normal_stiffness * 1e-2 * dt * tension.step,
-              1e-9 * b.tensile_resistance);
-  // Pure tension breaks where K_nb v dt (n + 1) >= R_nt.
+  EXPECT_NEAR(tension.event.normal_force, -b.normal_stiffness * 1e-2 * dt * (tension.step - 1),
+              1e-7 * b.tensile_resistance);
+  // Pure tension breaks where K_nb v dt n >= R_nt.
   EXPECT_NEAR(static_cast<double>(tension.step),
               std::ceil(b.tensile_resistance / (b.normal_stiffness * 1e-2 * dt)) - 1, 1.0);
 
@@ -211,18 +212,20 @@ TEST(BondEvent, TensionAndShearBreakagesAreReportedOnceAndCounted) {
   Full::State s = bonded;
   ks.velocity_j = {-1e-2, 0, 0};
   const auto p = thmc::ContactParameters<double>{};
+  s = Full::step(p, s, ks, 0.0, 0).state;  // initial evaluation: records the gap
   for (int n = 0; n < 1500; ++n) {
-    s = Full::step(p, s, ks, dt, n).state;  // the spring is incremental: position held, 1.5e-7 m of approach
+    thmc_test::drift(ks, dt);  // 1.5e-7 m of approach in all
+    s = Full::step(p, s, ks, dt, n).state;
   }
   ASSERT_TRUE(Full::bonded(s));
-  ASSERT_NEAR(s.bond_normal_force, 0.03, 1e-12);
+  ASSERT_NEAR(s.bond_normal_force, 0.03, 1e-9);
   ks.velocity_j = {0, 0, 0};
   ks.velocity_i = {0, 0, 1.0};
   const Broken shear = run_to_break(s, ks, dt, 1500, [](thmc::PairKinematics<double>&) {});
   ASSERT_EQ(shear.events, 1);
   EXPECT_EQ(shear.event.side, thmc::FailureSide::compression);
   EXPECT_EQ(shear.event.term, thmc::FailureTerm::shear);
-  EXPECT_NEAR(shear.event.normal_force, 0.03, 1e-12);
+  EXPECT_NEAR(shear.event.normal_force, 0.03, 1e-9);
 
   thmc::BreakageCounts counts;
   counts.add(tension.event);
@@ -304,9 +307,10 @@ TEST(StressSums, CompressionIsPositiveAndTheSplitFollowsTheParts) {
   const double r = 1e-4, dt = 1e-8;
   auto k = thmc_test::pair_at(r, r, 2 * r + 1e-6);
   k.velocity_j = {1e-2, 0, 0};
-  Full::State s = Full::create_bond(Full::State{}, thmc_test::test_bond());
+  Full::State s = Full::step(p, Full::create_bond(Full::State{}, thmc_test::test_bond()), k, 0.0, 0).state;
   thmc::ContactForces<double> f{};
   for (int n = 0; n < 10; ++n) {
+    thmc_test::drift(k, dt);
     const auto res = Full::step(p, s, k, dt, n);
     s = res.state;
     f = res.forces;
@@ -314,7 +318,7 @@ TEST(StressSums, CompressionIsPositiveAndTheSplitFollowsTheParts) {
   thmc::StressSums<double> sums;
   sums.add(f, k.position_j - k.position_i);
   EXPECT_LT(sums.bond[0], 0.0);  // tension negative
-  EXPECT_NEAR(sums.bond[0], s.bond_normal_force * (2 * r + 1e-6), 1e-12 * std::fabs(sums.bond[0]));
+  EXPECT_NEAR(sums.bond[0], s.bond_normal_force * (k.position_j.x - k.position_i.x), 1e-12 * std::fabs(sums.bond[0]));
   EXPECT_EQ(sums.grain[0], 0.0);
 
   const auto kc = thmc_test::pair_at(r, r, 2 * r - 1e-7);

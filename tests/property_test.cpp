@@ -52,8 +52,9 @@ long long env_number(const char* name, long long fallback) {
   return v && *v ? static_cast<long long>(std::strtod(v, nullptr)) : fallback;
 }
 
-// Fields of the bond slice that the law updates on every call, bonded or not (bond/part.hpp).
-const std::set<std::string> kUpdatedEveryStep = {"last_gap"};
+// Fields of the bond slice that the law updates on every call, bonded or not: none (the gap the
+// bond's normal spring reads is the frame's, stored beside the normal).
+const std::set<std::string> kUpdatedEveryStep = {};
 
 // ---- generic field access ----
 

@@ -143,6 +143,7 @@ THMC_HD inline ContactFrame<Real> plane_contact_frame(const Vec3<Real>& position
   f.tangential_velocity = v_rel - n * dot(v_rel, n);
   f.twisting_rate = dot(angular_velocity, n);
   f.rolling_rate = angular_velocity - n * f.twisting_rate;
+  f.mean_angular_velocity = angular_velocity * Real(0.5);
   f.mean_spin = f.twisting_rate / 2;
   return f;
 }

@@ -50,6 +50,7 @@ struct ContactLaw {
     template <class S, class V>
     static void visit_fields(S& s, V& visit) {
       visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step"}, s.normal);
+      visit(FieldInfo{"gap", "m", Mirror::keep, "surface gap at the last step"}, s.gap);
       Particle::State::visit_fields(static_cast<detail::same_const_t<S, typename Particle::State>&>(s), visit);
       Bond::State::visit_fields(static_cast<detail::same_const_t<S, typename Bond::State>&>(s), visit);
     }
@@ -69,7 +70,7 @@ struct ContactLaw {
                                  Real dt, std::int64_t step_index) noexcept {
     StepResult r;
     r.state = old;
-    r.forces = advance(params, old, contact_frame(kin), kin.radius_i, kin.radius_j, dt, step_index, r.state);
+    r.forces = advance(params, old, contact_frame(kin, old.normal), kin.radius_i, kin.radius_j, dt, step_index, r.state);
     return r;
   }
 
@@ -87,7 +88,7 @@ struct ContactLaw {
   /// identical results to step(), without copying the unchanged parts of the state.
   THMC_HD static ContactForces<Real> update(const Parameters& params, State& state, const PairKinematics<Real>& kin,
                                             Real dt, std::int64_t step_index) noexcept {
-    return advance(params, state, contact_frame(kin), kin.radius_i, kin.radius_j, dt, step_index, state);
+    return advance(params, state, contact_frame(kin, state.normal), kin.radius_i, kin.radius_j, dt, step_index, state);
   }
 
   /// Total stiffnesses of the contact in its current state (particle part while the spheres
@@ -100,13 +101,18 @@ struct ContactLaw {
     return k;
   }
 
-  /// Creates the bond of this contact (at hydrate formation): intact, zero bond forces.
+  /// Creates the bond of this contact (at hydrate formation): intact, zero bond forces, at rest
+  /// at the gap of the contact's next step. (The stored frame is cleared, so a gap recorded
+  /// steps ago, by a host that skips pairs that are apart, is never read as a motion of the new
+  /// bond; the next step takes its normal as the previous one.)
   /// youngs_modulus (E_b, Pa) is kept only with environment updates.
   THMC_HD static State create_bond(const State& old, const typename Bond::Properties& properties,
                                    Real youngs_modulus = Real(0)) noexcept {
     static_assert(has_bond, "thmc::ContactModel::create_bond needs feature::bond");
     State s = old;
     if constexpr (has_bond) Bond::create(s, properties, youngs_modulus);
+    s.normal = Vec3<Real>{};
+    s.gap = Real(0);
     return s;
   }
 
@@ -138,9 +144,12 @@ struct ContactLaw {
     const Vec3<Real>& n = f.normal;
     const bool first = dot(old.normal, old.normal) == Real(0);
     const Vec3<Real> old_normal = first ? n : old.normal;
+    const Real closing = first ? Real(0) : old.gap - f.gap;
     s.normal = n;
+    s.gap = f.gap;
     const HistoryRotation<Real> rotation = history_rotation(old_normal, f, dt);
-    const ContactStep<Real> c{f, rotation, radius_i, radius_j, dt, step_index};
+    const ContactFrame<Real> rates = mid_step_rates(f, rotation, closing);
+    const ContactStep<Real> c{rates, rotation, radius_i, radius_j, dt, step_index, closing};
     ContactSums<Real> sums;
     Particle::step(params, old, s, c, sums);
     Bond::step(params, old, s, c, sums);

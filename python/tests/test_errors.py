@@ -156,8 +156,9 @@ def test_contact_law_input_errors():
     params = thmc.ContactParameters()
     state = thmc.contact_state("full")
     kin = thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, 1e-4)
-    with pytest.raises(thmc.InvalidArgument, match="dt = 0"):
-        thmc.step(params, state, kin, 0.0)
+    with pytest.raises(thmc.InvalidArgument, match="dt = -1e-08"):
+        thmc.step(params, state, kin, -1e-8)
+    thmc.step(params, state, kin, 0.0)  # dt = 0: an initial evaluation (nothing advances)
     with pytest.raises(thmc.InvalidArgument, match="kinematics.radius_j = -1e-04|kinematics.radius_j = -0.0001"):
         thmc.step(params, state, thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, -1e-4), 1e-8)
     with pytest.raises(thmc.InvalidArgument, match="centre distance"):

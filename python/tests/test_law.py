@@ -144,15 +144,22 @@ def test_bond_spring_then_tensile_failure_at_the_analytic_step():
     state = thmc.create_bond(thmc.contact_state("full"), props)
     assert thmc.bonded(state) and thmc.BondStatus(int(state["bond_status"])) is thmc.BondStatus.intact
     # Pull j away at v so that R_nt is reached after 40.5 increments of K_nb v dt: breaks in step 40.
+    # As a host does: one evaluation at the formation gap (dt = 0), then j moves by v dt per step;
+    # the bond's normal spring follows the positions.
     v = props.tensile_resistance / (props.normal_stiffness * dt * 40.5)
     k = pair(r, r, 2 * r + gap, velocity_j=(0.0, 0.0, v))
+    _, state = thmc.step(PARAMS, state, k, 0.0, 0)
+    gap0 = (2 * r + gap) - 2 * r  # the gap as the law computes it from the positions
     for i in range(40):
+        k = pair(r, r, 2 * r + gap + v * dt * (i + 1), velocity_j=(0.0, 0.0, v))
         forces, state = thmc.step(PARAMS, state, k, dt, i)
-        extension = v * dt * (i + 1)
+        extension = ((2 * r + gap + v * dt * (i + 1)) - 2 * r) - gap0
+        assert extension == pytest.approx(v * dt * (i + 1), rel=1e-8)  # to the rounding of the positions
         assert float(state["bond_normal_force"]) == pytest.approx(-props.normal_stiffness * extension, rel=1e-12)
         np.testing.assert_allclose(forces.force_i, [0, 0, props.normal_stiffness * extension], rtol=1e-12)
         np.testing.assert_array_equal(forces.bond_force_i, forces.force_i)  # no particle contact: all bond
     assert thmc.bonded(state)
+    k = pair(r, r, 2 * r + gap + v * dt * 41, velocity_j=(0.0, 0.0, v))
     forces, state = thmc.step(PARAMS, state, k, dt, 40)
     assert not thmc.bonded(state)
     assert int(state["bond_status"]) == thmc.BondStatus.broken and int(state["breakage_step"]) == 40

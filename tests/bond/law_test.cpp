@@ -1,4 +1,4 @@
-#include <thmc/bond/law.hpp>
+#include <thmc/bond.hpp>
 
 #include <gtest/gtest.h>
 
@@ -65,19 +65,29 @@ TEST(BondPart, NormalSpringCarriesTensionAndCompression) {
   auto k = thmc_test::pair_at(r, r, 2 * r + gap);
   Full::State s = Full::create_bond(Full::State{}, b);
   k.velocity_j = {v, 0, 0};  // separating: tension
-  Full::StepResult out{};
-  out.state = s;
+  Full::StepResult out = Full::step(p, s, k, 0.0, 0);  // initial evaluation: records the frame
+  const double gap0 = thmc::surface_gap(k.position_i, k.position_j, r, r);  // gap to the rounding of x
   const int n = 50;
-  for (int i = 0; i < n; ++i) out = Full::step(p, out.state, k, dt, i);
-  // F_n,b = -K_nb * extension (tension negative); the force on i points towards j (+x).
-  const double extension = v * dt * n;
+  for (int i = 0; i < n; ++i) {
+    thmc_test::drift(k, dt);
+    out = Full::step(p, out.state, k, dt, i);
+  }
+  // F_n,b = -K_nb * extension (tension negative), the extension measured from the positions;
+  // the force on i points towards j (+x).
+  const double extension = thmc::surface_gap(k.position_i, k.position_j, r, r) - gap0;
+  EXPECT_NEAR(extension, v * dt * n, 1e-9 * v * dt * n);  // the drift, to the rounding of x
   EXPECT_NEAR(out.state.bond_normal_force, -b.normal_stiffness * extension, 1e-12 * b.normal_stiffness * extension);
   EXPECT_NEAR(out.forces.force_i.x, b.normal_stiffness * extension, 1e-12 * b.normal_stiffness * extension);
   EXPECT_EQ(out.forces.bond_force_i.x, out.forces.force_i.x);  // no particle contact: all bond
   // Reverse: the spring unloads along the same line (no energy created or lost).
   k.velocity_j = {-v, 0, 0};
-  for (int i = 0; i < n; ++i) out = Full::step(p, out.state, k, dt, n + i);
-  EXPECT_NEAR(out.state.bond_normal_force, 0.0, 1e-12 * b.normal_stiffness * extension);
+  for (int i = 0; i < n; ++i) {
+    thmc_test::drift(k, dt);
+    out = Full::step(p, out.state, k, dt, n + i);
+  }
+  const double left = thmc::surface_gap(k.position_i, k.position_j, r, r) - gap0;
+  EXPECT_NEAR(out.state.bond_normal_force, -b.normal_stiffness * left, 1e-12 * b.normal_stiffness * extension);
+  EXPECT_LT(std::fabs(left), 1e-9 * extension);  // back where it formed, to the rounding of x
 }
 
 TEST(BondPart, ShearAndTwistingStiffnessesFollowPoissonsRatio) {
@@ -99,12 +109,14 @@ TEST(BondPart, BreaksInTensionAtThePredictedStepAndNeverReforms) {
   const auto b = thmc_test::test_bond();
   auto k = thmc_test::pair_at(r, r, 2 * r);
   k.velocity_j = {v, 0, 0};
-  Full::StepResult out{};
-  out.state = Full::create_bond(Full::State{}, b);
+  Full::StepResult out = Full::step(p, Full::create_bond(Full::State{}, b), k, 0.0, 0);
   // Pure tension: broken once K_nb * v * dt * (i + 1) >= R_nt (envelope tip, S <= 0).
   const auto expected_step = static_cast<std::int64_t>(std::ceil(b.tensile_resistance / (b.normal_stiffness * v * dt))) - 1;
   std::int64_t i = 0;
-  for (; i < 100000 && Full::bonded(out.state); ++i) out = Full::step(p, out.state, k, dt, i);
+  for (; i < 100000 && Full::bonded(out.state); ++i) {
+    thmc_test::drift(k, dt);
+    out = Full::step(p, out.state, k, dt, i);
+  }
   ASSERT_EQ(out.state.bond_status, thmc::BondStatus::broken);
   EXPECT_NEAR(static_cast<double>(out.state.breakage_step), static_cast<double>(expected_step), 1.0);
   EXPECT_EQ(out.state.failure_side, thmc::FailureSide::tension);
@@ -124,12 +136,14 @@ TEST(BondPart, ShearFailureIsReportedOnTheCompressionSide) {
   const double r = 1e-4, dt = 1e-8;
   const auto b = thmc_test::test_bond(2e5, 1e-4, 0.01, 0.05, 9e-5);  // ellipse centre at F_n = 0.02 N
   auto k = thmc_test::pair_at(r, r, 2 * r + 1e-6);
-  Full::StepResult out{};
-  out.state = Full::create_bond(Full::State{}, b);
   k.velocity_j = {-1e-2, 0, 0};  // compress the bond to 0.03 N (1.5e-7 m, the grains stay apart)
-  for (int i = 0; i < 1500; ++i) out = Full::step(p, out.state, k, dt, i);
+  Full::StepResult out = Full::step(p, Full::create_bond(Full::State{}, b), k, 0.0, 0);
+  for (int i = 0; i < 1500; ++i) {
+    thmc_test::drift(k, dt);
+    out = Full::step(p, out.state, k, dt, i);
+  }
   ASSERT_TRUE(Full::bonded(out.state));
-  ASSERT_NEAR(out.state.bond_normal_force, 0.03, 1e-12);
+  ASSERT_NEAR(out.state.bond_normal_force, 0.03, 1e-9);
   k.velocity_j = {0, 0, 0};
   k.velocity_i = {0, 0, 1.0};  // then shear: R_s = 0.145 sqrt(4 (0.01 + 0.03)(0.05 - 0.03)) = 8.2e-3 N
   int i = 0;
@@ -153,13 +167,16 @@ TEST(Environment, RisingSalinityWeakensAndSoftensALoadedBondUntilItBreaks) {
   const thmc::BondParameters<double> bp{};
   const auto h0 = thmc::hydrate_properties(thmc::Environment<double>{278.0, 10e6, 0.0});
   const auto props = thmc::bond_properties(r, r, 0.0, bp, h0);
-  Env::State s = Env::create_bond(Env::State{}, props, h0.youngs_modulus);
   auto k = thmc_test::pair_at(r, r, 2 * r);
+  Env::State s = Env::step(p, Env::create_bond(Env::State{}, props, h0.youngs_modulus), k, 0.0, 0).state;
   // Pull to 60 % of R_nt.
   const double target = 0.6 * props.tensile_resistance;
   k.velocity_j = {1e-2, 0, 0};
   int i = 0;
-  while (-s.bond_normal_force < target) s = Env::step(p, s, k, dt, i++).state;
+  while (-s.bond_normal_force < target && i < 10000000) {
+    thmc_test::drift(k, dt);
+    s = Env::step(p, s, k, dt, i++).state;
+  }
   k.velocity_j = {};
   const double load = -s.bond_normal_force;
   ASSERT_TRUE(Env::bonded(s));
@@ -257,11 +274,13 @@ TEST(ContactLaw, LoadedContactIsObjectiveUnderLargeRigidRotations) {
   const double ri = 1e-4, rj = 1.3e-4, dt = 1e-7;
   auto k = thmc_test::pair_at(ri, rj, ri + rj - 2e-7, {0, 0, 1});
   auto b = thmc_test::test_bond(2e5, 1e-4, 1e3, 1e4, 9e-5);  // strong: stays intact
-  Full::StepResult out{};
-  out.state = Full::create_bond(Full::State{}, b);
+  Full::StepResult out = Full::step(p, Full::create_bond(Full::State{}, b), k, 0.0, 0);
   k.velocity_i = {0.2, 0.08, 0.05};  // ~4e-7 m of shear and 1e-7 m of normal displacement
   k.angular_velocity_i = {500, -300, 800};
-  for (int i = 0; i < 20; ++i) out = Full::step(p, out.state, k, dt, i);
+  for (int i = 0; i < 20; ++i) {
+    thmc_test::drift(k, dt);
+    out = Full::step(p, out.state, k, dt, i);
+  }
   k.velocity_i = {};
   k.angular_velocity_i = {};
   const Full::State loaded = out.state;
@@ -307,10 +326,10 @@ TEST(ContactLaw, SwitchedOffFeaturesTakeNoSpace) {
   using thmc::ContactState;
   namespace f = thmc::feature;
   constexpr std::size_t vec = 3 * sizeof(double), real = sizeof(double);
-  // particle-only without rolling/twisting: normal + shear history only.
-  EXPECT_EQ(sizeof(ContactState<double, 0>), 2 * vec);
-  EXPECT_EQ(sizeof(ContactState<double, f::rolling>), 3 * vec);
-  EXPECT_EQ(sizeof(ContactState<double, f::particle_only>), 3 * vec + real);
+  // particle-only without rolling/twisting: the frame (normal, gap) + shear history only.
+  EXPECT_EQ(sizeof(ContactState<double, 0>), 2 * vec + real);
+  EXPECT_EQ(sizeof(ContactState<double, f::rolling>), 3 * vec + real);
+  EXPECT_EQ(sizeof(ContactState<double, f::particle_only>), 3 * vec + 2 * real);
   // Each of rolling and twisting adds its particle and bond histories, and nothing else.
   EXPECT_EQ(sizeof(ContactState<double, f::full>) - sizeof(ContactState<double, f::bond>), 2 * vec + 2 * real);
   EXPECT_EQ(sizeof(ContactState<double, f::all>) - sizeof(ContactState<double, f::full>), real);

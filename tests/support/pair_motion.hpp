@@ -22,6 +22,14 @@ inline thmc::PairKinematics<double> pair_at(double ri, double rj, double d, V no
   return k;
 }
 
+/// A host's drift between two calls: x_n = x_(n-1) + v_(n-1/2) dt for both spheres. The bond's
+/// normal spring follows the positions, so a test that loads a contact through its velocities
+/// moves the spheres with them, the way a host does.
+inline void drift(thmc::PairKinematics<double>& k, double dt) {
+  k.position_i += k.velocity_i * dt;
+  k.position_j += k.velocity_j * dt;
+}
+
 /// A hand-made bond, numbers of the order of a 0.1 mm hydrate bond (independent of the
 /// property-building code, so the law is tested on its own).
 inline thmc::BondProperties<double> test_bond(double kn = 2e5, double kr = 1e-4, double rnt = 0.2,

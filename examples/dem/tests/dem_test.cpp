@@ -244,6 +244,7 @@ TEST(Pair, StretchedBondPullsWithItsStiffnessAndBreaksInTension) {
   const double dt = 1e-8, speed = 1e-3;  // pure stretch along the bond axis
   sim.set_time_step(dt);
   const int predicted = int(std::ceil(tensile_resistance / (kn * speed * dt)));
+  sim.compute_forces(false);  // at the formation gap: the bond's normal spring starts from it
   int broke_at = -1;
   for (int k = 1; k <= predicted + 5 && broke_at < 0; ++k) {
     sim.set_position(1, Vec{2 * r + speed * dt * k, 0, 0});
@@ -253,8 +254,9 @@ TEST(Pair, StretchedBondPullsWithItsStiffnessAndBreaksInTension) {
       broke_at = k;
       break;
     }
-    // Tension pulls i towards j: F = K_nb * stretch.
-    EXPECT_NEAR(sim.forces()[0].x / (kn * speed * dt * k), 1.0, 1e-12) << "step " << k;
+    // Tension pulls i towards j: F = K_nb * stretch, the stretch read from positions rounded to
+    // 2.7e-20 m at 2e-4 m (relative 3e-9 of the first step's 1e-11 m).
+    EXPECT_NEAR(sim.forces()[0].x / (kn * speed * dt * k), 1.0, 1e-8) << "step " << k;
     EXPECT_EQ(sim.forces()[0].y, 0.0);
   }
   EXPECT_NEAR(broke_at, predicted, 1);

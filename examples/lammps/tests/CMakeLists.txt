@@ -52,7 +52,9 @@ endfunction()
 
 # 2. Restart mid-run: reading the restart and running on gives the same table, to the bit, as the
 #    second run of the same process; and it continues the uninterrupted run (which differs only by
-#    the force re-evaluation at the start of any run in a deforming box: 1e-4 in stress here).
+#    the force re-evaluation at the start of any run in a deforming box, which the bonds' normal
+#    springs feel through the positions: 1.4e-4 of the diagonal stress columns here, 1.3e-3 of the
+#    off-diagonal yz column, whose largest value is about 0.1 % of the largest diagonal one).
 run_sample(full 1)
 run_sample(split 1 -var mode split)
 run_sample(first 1 -var mode first)
@@ -61,7 +63,7 @@ run_sample(second 1 -var mode second)
 set_tests_properties(thmc_lammps_run_second PROPERTIES FIXTURES_REQUIRED restart_file)
 math(EXPR _after "${_split} + 1")
 compare(restart_continues_run split second 0 ${_after})
-compare(restart_continues_uninterrupted full second 1e-3 ${_after})
+compare(restart_continues_uninterrupted full second 3e-3 ${_after})
 
 # 3. Restart files that this build cannot continue: the restart of test 2, altered as another build
 #    (contact state of another size, feature composition, layout or parameter table), an older pair

@@ -97,7 +97,9 @@ struct HydrateBond {
     // K_tb / K_rb and K_sb / K_nb (Table 2): one division, 0.5 x is exact.
     const Real twist_factor = unchecked::bond_twisting_stiffness(Real(1), params.bond_poisson_ratio);
     const Real shear_factor = Real(0.5) * twist_factor;
-    s.bond_normal_force = old.bond_normal_force + b.normal_stiffness * f.approach_rate * dt;
+    // The normal spring advances by the closing of the gap since the last call, from the positions:
+    // objective under any host integrator (section 11).
+    s.bond_normal_force = old.bond_normal_force + b.normal_stiffness * c.closing;
     s.bond_shear_force = rotate_history(c.rotation, old.bond_shear_force) -
                          f.tangential_velocity * (b.normal_stiffness * shear_factor * dt);
     Real rolling2 = Real(0), twisting2 = Real(0);

@@ -1,6 +1,9 @@
 // thmc: contact frame and relative motion of a sphere pair, from what every DEM host has.
 #pragma once
 
+#include <cmath>
+#include <limits>
+
 #include "thmc/config.hpp"
 #include "thmc/describe.hpp"
 #include "thmc/math/vec3.hpp"
@@ -41,16 +44,24 @@ struct ContactFrame {
   Vec3<Real> rolling_rate;  ///< tangential part of w_i - w_j (rad/s)
   Real twisting_rate;       ///< (w_i - w_j) . n (rad/s)
   Real mean_spin;           ///< (w_i + w_j) . n / 2: spin of the pair about the normal (rad/s)
+  Vec3<Real> mean_angular_velocity;  ///< (w_i + w_j) / 2 (rad/s); w_i / 2 for a sphere on a plane
 };
 
-/// Builds the contact frame. Precondition: centres distinct.
+/// Builds the contact frame. For coincident centres (distance below the smallest normal number,
+/// where the normal is undefined) the normal is `fallback_normal` (the contact's previous normal),
+/// or +z when that is zero: finite forces, never NaN (docs/physics.md section 11).
 template <class Real>
-THMC_HD inline ContactFrame<Real> contact_frame(const PairKinematics<Real>& k) noexcept {
+THMC_HD inline ContactFrame<Real> contact_frame(const PairKinematics<Real>& k,
+                                                const Vec3<Real>& fallback_normal = Vec3<Real>{}) noexcept {
   ContactFrame<Real> f;
   const Vec3<Real> d = k.position_j - k.position_i;
   f.distance = norm(d);
-  THMC_ASSERT(f.distance > Real(0));
-  f.normal = d * (Real(1) / f.distance);
+  if (f.distance >= std::numeric_limits<Real>::min()) {
+    f.normal = d * (Real(1) / f.distance);
+  } else {
+    const bool have_fallback = dot(fallback_normal, fallback_normal) > Real(0);
+    f.normal = have_fallback ? fallback_normal : Vec3<Real>{Real(0), Real(0), Real(1)};
+  }
   f.gap = f.distance - (k.radius_i + k.radius_j);  // symmetric in i <-> j, bit for bit
   f.lever_i = k.radius_i + f.gap / 2;
   f.lever_j = k.radius_j + f.gap / 2;
@@ -63,7 +74,8 @@ THMC_HD inline ContactFrame<Real> contact_frame(const PairKinematics<Real>& k) n
   const Vec3<Real> w_rel = k.angular_velocity_i - k.angular_velocity_j;
   f.twisting_rate = dot(w_rel, n);
   f.rolling_rate = w_rel - n * f.twisting_rate;
-  f.mean_spin = dot(k.angular_velocity_i + k.angular_velocity_j, n) / 2;
+  f.mean_angular_velocity = (k.angular_velocity_i + k.angular_velocity_j) * Real(0.5);
+  f.mean_spin = dot(f.mean_angular_velocity, n);
   return f;
 }
 
@@ -85,7 +97,11 @@ THMC_HD inline HistoryRotation<Real> history_rotation(const Vec3<Real>& old_norm
                                                       Real dt) noexcept {
   HistoryRotation<Real> r;
   r.normal_sum = old_normal + f.normal;
-  r.tilt_scale = Real(1) / (Real(1) + dot(old_normal, f.normal));
+  // 1 + a.b vanishes for a normal reversed within the step, where the smallest rotation is
+  // undefined: then the history vectors are kept as they are (tangent to a and to b = -a).
+  const Real one_plus_cos = Real(1) + dot(old_normal, f.normal);
+  const bool reversed = !(one_plus_cos > Real(64) * std::numeric_limits<Real>::epsilon());
+  r.tilt_scale = reversed ? Real(0) : Real(1) / one_plus_cos;
   r.normal = f.normal;
   // cos a - 1 = -2 sin^2(a/2) and sin a; Taylor series for the small angles of a DEM step
   // (truncation below 1e-20 for |a| < 1e-3 rad).
@@ -112,6 +128,38 @@ template <class Real>
 THMC_HD inline Vec3<Real> rotate_history(const HistoryRotation<Real>& r, Vec3<Real> v) noexcept {
   v -= r.normal_sum * (dot(r.normal, v) * r.tilt_scale);
   return v + v * r.cos_minus_1 + cross(r.normal, v) * r.sin_spin;
+}
+
+/// The frame's relative rates over the step that led to it, for the incremental springs. A host's
+/// step moves the pair by x_n - x_(n-1) = v_(n-1/2) dt (leapfrog, velocity Verlet). Split along the
+/// mid-step normal m = (a + b) / |a + b| (a the previous normal, b the current one), a change of
+/// the centre distance has no tangential part and a rigid turn no normal part; and the spins turn
+/// the contact point about the mid-step levers (the gap halfway between the last call and this
+/// one). Split along b with the levers of now, a vibration of the normal spring leaks into the
+/// shear spring by about half the turn per step: a non-conservative coupling that pumps energy
+/// into a spinning bonded pair (docs/physics.md section 11). `closing` is the last gap minus the
+/// current one (m). With a == b and closing == 0 the rates are those of f, up to rounding.
+template <class Real>
+THMC_HD inline ContactFrame<Real> mid_step_rates(const ContactFrame<Real>& f, const HistoryRotation<Real>& r,
+                                                 Real closing) noexcept {
+  ContactFrame<Real> m = f;
+  const Vec3<Real>& b = f.normal;
+  const Vec3<Real>& s = r.normal_sum;  // a + b, |s|^2 = 2 (1 + a.b) = 2 / tilt_scale
+  const Real h = Real(0.5) * r.tilt_scale;
+  // Full relative velocity at the contact point with both levers moved to the mid-step gap
+  // (each by closing / 4), and full relative spin.
+  const Vec3<Real> v = f.tangential_velocity + b * f.approach_rate +
+                       cross(f.mean_angular_velocity, b) * (Real(0.5) * closing);
+  const Vec3<Real> w = f.rolling_rate + b * f.twisting_rate;
+  const Real sw = dot(s, w);
+  // Tangential parts along m, then without their (second-order) component along b, so that the
+  // increments they give stay tangential to the current frame.
+  const Vec3<Real> vm = v - s * (dot(s, v) * h);
+  const Vec3<Real> wm = w - s * (sw * h);
+  m.tangential_velocity = vm - b * dot(b, vm);
+  m.rolling_rate = wm - b * dot(b, wm);
+  m.twisting_rate = h > Real(0) ? sw * std::sqrt(h) : dot(b, w);  // along b for a reversed normal
+  return m;
 }
 
 /// Carries one tangential history vector into the current frame (see HistoryRotation).

@@ -49,6 +49,7 @@ struct ContactStep {
   Real radius_i, radius_j;         ///< m
   Real dt;                         ///< s since the previous call for this contact
   std::int64_t step_index;         ///< recorded as the breakage step
+  Real closing;                    ///< gap at the last call - gap now (m): > 0 when closing; 0 at the first call
 };
 
 /// Running sums of the parts' contributions, in the order the parts add them.
@@ -107,10 +108,11 @@ struct NoBond {
 };
 
 namespace detail {
-/// The stored frame of a contact: the normal at the last step.
+/// The stored frame of a contact: the normal and the surface gap at the last step.
 template <class Real>
 struct FrameState {
   Vec3<Real> normal;  ///< contact normal at the last step (zero before the first)
+  Real gap;           ///< surface gap at the last step (m)
 };
 }  // namespace detail
 

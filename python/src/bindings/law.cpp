@@ -130,7 +130,7 @@ struct Model {
 
   static py::tuple step(const Params& params, py::array states, py::array kin, double dt, std::int64_t step_index) {
     thmc::validate(params);
-    thmc::detail::require_positive("dt", dt, "s");
+    thmc::detail::require_non_negative("dt", dt, "s");
     const Broadcast<2> b({std::move(states), std::move(kin)}, {"state", "kinematics"});
     py::array out = new_states(b.shape());
     char* o = static_cast<char*>(out.mutable_data());
@@ -494,7 +494,7 @@ void init_law(py::module_& m) {
       "state of thmc.state_dtype(model) (0-d array, 1-element array or numpy.void; the model is the dtype's); "
       "kinematics: one element of thmc.kinematics_dtype or an object with position_i, position_j [m], "
       "velocity_i, velocity_j [m/s], angular_velocity_i, angular_velocity_j [rad/s], radius_i, radius_j [m]; "
-      "dt [s] > 0; step_index: recorded as breakage_step if the bond fails in this step.\n\nReturns "
+      "dt [s] >= 0 (0: an initial evaluation); step_index: recorded as breakage_step if the bond fails in this step.\n\nReturns "
       "thmc.ContactForces (force_i, bond_force_i, torque_i, torque_j as shape-(3,) arrays [N, N m]; the force on "
       "j is -force_i) and the new state (same shape and kind as the input).",
       py::arg("params"), py::arg("state"), py::arg("kinematics"), py::arg("dt"), py::arg("step_index") = 0);
@@ -507,7 +507,7 @@ void init_law(py::module_& m) {
         });
       },
       "The step (eqs. 1-9, Table 2) over arrays of contacts: states (thmc.state_dtype(model)) and kinematics "
-      "(thmc.kinematics_dtype) broadcast together, loop in C++; dt [s] > 0. Returns (thmc.ContactForces of "
+      "(thmc.kinematics_dtype) broadcast together, loop in C++; dt [s] >= 0. Returns (thmc.ContactForces of "
       "(..., 3) arrays [N, N m], new states). Pure: the inputs are not modified.",
       py::arg("params"), py::arg("states"), py::arg("kinematics"), py::arg("dt"), py::arg("step_index") = 0);
   m.def(
