@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages) and runs every test: the C++ suite in a -Werror Release build and in a
 # Debug build under AddressSanitizer + UndefinedBehaviorSanitizer (library and reference DEM), the
-# LAMMPS adapter's tests, then the Python tests.
+# LAMMPS adapter's tests, the libFuzzer targets (60 s), then the Python tests.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -26,6 +26,11 @@ cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DTHMC_SANITIZE=ON -DTHMC_WERR
 cmake --build build/asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan --output-on-failure -j"$jobs"
+
+# ---- fuzzing: every libFuzzer target (tests/fuzz) replays its corpus, then fuzzes; 60 s in all.
+# Any finding (crash, sanitizer report, contract violation) fails the run.
+echo "== Fuzzing: libFuzzer targets, 60 s in all (tests/fuzz/run.sh)"
+tests/fuzz/run.sh --time 60
 
 if [ -f python/pyproject.toml ] || [ -f pyproject.toml ]; then
   echo "== Python"
