@@ -157,6 +157,9 @@ class Simulation {
   /// Bonds every listed pair that satisfies the creation rule; returns the number of bonds.
   std::size_t form_hydrate();
   void set_time_step(double dt) { dt_ = dt; }
+  /// n steps of the integrator alone at the current time step: neighbour lists, forces, leapfrog
+  /// (with the configured damping); the walls stay where they are and no test protocol runs.
+  void integrate_free(std::int64_t n);
   /// Critical-time-step estimate of the current contacts (s), before the safety factor.
   double critical_time_step() const;
   void rebuild_neighbours(double extra_cutoff);

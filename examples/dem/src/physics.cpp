@@ -388,6 +388,17 @@ double Simulation::critical_time_step() const {
 
 void Simulation::update_time_step() { dt_ = cfg_.time_step_safety * critical_time_step(); }
 
+void Simulation::integrate_free(std::int64_t n) {
+  const double half_skin = 0.5 * cfg_.skin * cfg_.mean_radius;
+  for (std::int64_t k = 0; k < n; ++k) {
+    if (max_disp2_ > half_skin * half_skin) rebuild_neighbours(0);
+    compute_forces(false);
+    integrate();
+    time_ += dt_;
+    ++step_;
+  }
+}
+
 void Simulation::single_step(bool measure) {
   const double half_skin = 0.5 * cfg_.skin * cfg_.mean_radius;
   if (max_disp2_ > half_skin * half_skin) rebuild_neighbours(0);

@@ -176,16 +176,20 @@ constexpr double pi = 3.14159265358979323846;
 
 // Two equal spheres of radius r touching (gap 0) along x, in a box they do not touch, with the
 // target S_MH that a single bond of lambda = 0.9 gives in that box (library saturation function).
-Simulation touching_pair(double r) {
-  const double void_volume = 4.2 * 2.2 * 2.2 * r * r * r - 2 * 4.0 / 3.0 * pi * r * r * r;
+// Two touching spheres of radius r along x in a box of lo..hi (in units of r), with the hydrate
+// saturation that gives lambda = 0.9.
+Simulation touching_pair(double r, double damping = Config{}.damping, Vec lo = Vec{-1.1, -1.1, -1.1},
+                         Vec hi = Vec{3.1, 1.1, 1.1}) {
+  const Vec size = hi - lo;
+  const double void_volume = size.x * size.y * size.z * r * r * r - 2 * 4.0 / 3.0 * pi * r * r * r;
   const std::vector<thmc::ParticlePair<double>> pair = {{r, r, 0.0}};
   Config c;
   c.particles = 2;
+  c.damping = damping;
   c.initial_solid_fraction = 0.01;  // the generated pair is replaced below
   c.saturation = thmc::hydrate_saturation(pair, void_volume, 0.9, 0.05).saturation;
   Simulation sim(c);
-  sim.set_particles({Vec{0, 0, 0}, Vec{2 * r, 0, 0}}, {r, r}, Vec{-1.1 * r, -1.1 * r, -1.1 * r},
-                    Vec{3.1 * r, 1.1 * r, 1.1 * r});
+  sim.set_particles({Vec{0, 0, 0}, Vec{2 * r, 0, 0}}, {r, r}, lo * r, hi * r);
   return sim;
 }
 
@@ -229,6 +233,48 @@ TEST(Pair, BondedPairGivesTheKernelsForces) {
     }
   }
   EXPECT_TRUE(dem::Model::bonded(sim.contacts()[0].state));
+}
+
+// A bonded doublet spinning freely about an axis normal to its bond, integrated by the DEM's own
+// leapfrog (no damping, walls far away): the bond keeps its length to the centripetal stretch and
+// holds for 1000 rad (docs/physics.md section 11).
+TEST(Pair, SpinningBondedDoubletKeepsItsLengthAndBond) {
+  const double r = 1e-4;
+  for (const double omega : {1e4, 1e5}) {
+    // No damping: a free doublet; the walls well outside the circle it sweeps.
+    Simulation sim = touching_pair(r, 0.0, Vec{-4, -4, -4}, Vec{6, 4, 4});
+    ASSERT_EQ(sim.form_hydrate(), 1u);
+    const std::vector<Vec> x = {Vec{0, 0, 0}, Vec{2 * r, 0, 0}};
+    const double kn = sim.contacts()[0].state.bond.normal_stiffness;
+    const double mass = 4.0 / 3.0 * pi * r * r * r * sim.config().density * sim.config().density_scaling;
+    // Steady rotation needs K_nb s = m Omega^2 (2 r + s) / 2; starting unstretched, the length
+    // breathes between 2 r and 2 r + 2 s about it.
+    const double sc = mass * omega * omega * r / (kn - mass * omega * omega / 2);
+    const double dt = 0.3 * sim.critical_time_step();
+    sim.set_time_step(dt);
+    // Spin about z through the centre of mass (r, 0, 0); leapfrog velocities of half a step earlier.
+    const Vec axis{0, 0, 1}, centre{r, 0, 0};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Vec arm = thmc::rotate_about(x[k] - centre, axis, -omega * dt / 2);
+      sim.set_velocity(k, thmc::cross(axis * omega, arm), axis * omega);
+    }
+    const auto steps = static_cast<std::int64_t>(1000 / (omega * dt));
+    double lo = 0, hi = 0;
+    const std::int64_t chunk = std::max<std::int64_t>(1, steps / 2000);
+    for (std::int64_t done = 0; done < steps; done += chunk) {
+      sim.integrate_free(chunk);
+      const double stretch = thmc::norm(sim.positions()[1] - sim.positions()[0]) - 2 * r;
+      lo = std::min(lo, stretch);
+      hi = std::max(hi, stretch);
+      ASSERT_TRUE(dem::Model::bonded(sim.contacts()[0].state)) << "Omega " << omega << ", step " << done;
+    }
+    std::printf("doublet at %.0e rad/s, %.2g rad/step, 1000 rad: (d - 2r) / s_c in [%.4f, %.4f], s_c = %.3g m\n",
+                omega, omega * dt, lo / sc, hi / sc, sc);
+    // To 5 % of s_c (measured: -2 % and +2 %); read along the current normal instead, the gap
+    // closed and the bond broke within 134 rad at 1e4 rad/s.
+    EXPECT_GE(lo, -0.05 * sc) << "Omega " << omega;
+    EXPECT_LE(hi, 2.05 * sc) << "Omega " << omega;
+  }
 }
 
 TEST(Pair, StretchedBondPullsWithItsStiffnessAndBreaksInTension) {

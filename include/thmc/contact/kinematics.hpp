@@ -142,23 +142,21 @@ THMC_HD inline Vec3<Real> rotate_history(const HistoryRotation<Real>& r, Vec3<Re
 template <class Real>
 THMC_HD inline ContactFrame<Real> mid_step_rates(const ContactFrame<Real>& f, const HistoryRotation<Real>& r,
                                                  Real closing) noexcept {
+  // For a vector x = x_t + x_n b (x_t tangential to b), the part tangential to m, without its
+  // component along b, is x_t - q e with e = a - (a.b) b and q = (a . x_t) / (2 (1 + a.b)) + x_n / 2
+  // (docs/physics.md section 11); h = 1 / (2 (1 + a.b)).
   ContactFrame<Real> m = f;
   const Vec3<Real>& b = f.normal;
-  const Vec3<Real>& s = r.normal_sum;  // a + b, |s|^2 = 2 (1 + a.b) = 2 / tilt_scale
+  const Vec3<Real> a = r.normal_sum - b;
   const Real h = Real(0.5) * r.tilt_scale;
-  // Full relative velocity at the contact point with both levers moved to the mid-step gap
-  // (each by closing / 4), and full relative spin.
-  const Vec3<Real> v = f.tangential_velocity + b * f.approach_rate +
-                       cross(f.mean_angular_velocity, b) * (Real(0.5) * closing);
-  const Vec3<Real> w = f.rolling_rate + b * f.twisting_rate;
-  const Real sw = dot(s, w);
-  // Tangential parts along m, then without their (second-order) component along b, so that the
-  // increments they give stay tangential to the current frame.
-  const Vec3<Real> vm = v - s * (dot(s, v) * h);
-  const Vec3<Real> wm = w - s * (sw * h);
-  m.tangential_velocity = vm - b * dot(b, vm);
-  m.rolling_rate = wm - b * dot(b, wm);
-  m.twisting_rate = h > Real(0) ? sw * std::sqrt(h) : dot(b, w);  // along b for a reversed normal
+  const Vec3<Real> e = a - b * dot(a, b);
+  // Slip with both levers moved to the mid-step gap (each by closing / 4).
+  const Vec3<Real> slip = f.tangential_velocity + cross(f.mean_angular_velocity, b) * (Real(0.5) * closing);
+  const Real a_roll = dot(a, f.rolling_rate);
+  m.tangential_velocity = slip - e * (dot(a, slip) * h + Real(0.5) * f.approach_rate);
+  m.rolling_rate = f.rolling_rate - e * (a_roll * h + Real(0.5) * f.twisting_rate);
+  // Along m: (a + b) . w / |a + b|, |a + b| = 1 / sqrt(h); along b for a reversed normal (h = 0).
+  m.twisting_rate = h > Real(0) ? (a_roll + f.twisting_rate / r.tilt_scale) * std::sqrt(h) : f.twisting_rate;
   return m;
 }
 
