@@ -92,7 +92,9 @@ void init_hydrate(py::module_& m) {
         return map_reals<2>({T, w}, A2{"T", "w"}, [](const std::array<double, 2>& x) {
           thmc::detail::require_positive("temperature T", x[0], "K");
           thmc::detail::require_salinity(x[1]);
-          return thmc::unchecked::zone_boundary_pressure(x[0], x[1]);
+          // exp(k (T0/T - f)) overflows for T near 0: an error, not a silent inf
+          return thmc::detail::finite_result("zone_boundary_pressure",
+                                             thmc::unchecked::zone_boundary_pressure(x[0], x[1]));
         });
       },
       doc("Pressure on the Zone I / Zone II boundary (the bisector of the kink of eq. 18) at T [K] [Pa]; inside "

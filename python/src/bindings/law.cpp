@@ -563,11 +563,12 @@ void init_law(py::module_& m) {
           thmc::detail::require_positive("radius_i", r_i, "m");
           thmc::detail::require_positive("radius_j", r_j, "m");
           const thmc::ParticleStiffness<double> k = thmc::particle_stiffness(particle, r_i, r_j);
-          o[0][i] = k.normal;
-          o[1][i] = k.shear;
-          o[2][i] = k.rolling;
-          o[3][i] = k.twisting;
-          o[4][i] = k.contact_radius;
+          // radii near the largest double overflow K_np = 2 E_p R: an error, not a silent inf
+          o[0][i] = thmc::detail::finite_result("particle_stiffness (normal)", k.normal);
+          o[1][i] = thmc::detail::finite_result("particle_stiffness (shear)", k.shear);
+          o[2][i] = thmc::detail::finite_result("particle_stiffness (rolling)", k.rolling);
+          o[3][i] = thmc::detail::finite_result("particle_stiffness (twisting)", k.twisting);
+          o[4][i] = thmc::detail::finite_result("particle_stiffness (contact_radius)", k.contact_radius);
         });
         const bool sc = b.scalar();
         return make_result("ParticleStiffness", finish(out[0], sc), finish(out[1], sc), finish(out[2], sc),
