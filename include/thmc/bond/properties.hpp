@@ -81,7 +81,7 @@ BondProperties<Real> bond_properties(Real r1, Real r2, Real gap, const BondParam
   detail::require_positive("hydrate.youngs_modulus", hydrate.youngs_modulus, "Pa");
   detail::require_non_negative("hydrate.tensile_strength", hydrate.tensile_strength, "Pa");
   detail::require_non_negative("hydrate.compressive_strength", hydrate.compressive_strength, "Pa");
-  detail::require_resolvable_bond(r1, r2, bond.radius_multiplier);
+  detail::require_resolvable_bond(r1, r2, bond.radius_multiplier, bond.slenderness_floor);
   const BondProperties<Real> p = unchecked::bond_properties(r1, r2, gap, bond, hydrate);
   const Real fields[] = {p.normal_stiffness, p.rolling_stiffness, p.tensile_resistance, p.compressive_resistance,
                          p.bond_radius};

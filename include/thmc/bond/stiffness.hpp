@@ -447,15 +447,18 @@ void require_stiffness_shape(Real n, Real m) {
   require_positive("m", m, "");
 }
 
-/// The stiffness integrals divide by the summed cap heights h1 + h2 ~ R_b^2 / r: a lambda so small
-/// that they underflow to 0 (R_b below about 1e-154 r in double) has no representable bond.
+/// The stiffness integrals divide by the summed cap heights h1 + h2 ~ R_b^2 / r and by the floored
+/// gap max(g, m_floor w_MH): a lambda so small that the cap heights underflow to 0 (R_b below about
+/// 1e-154 r in double), or an m_floor so small that m_floor w_MH underflows, has no representable bond.
 template <class Real>
-void require_resolvable_bond(Real r1, Real r2, Real lambda) {
+void require_resolvable_bond(Real r1, Real r2, Real lambda, Real m_floor) {
   const Real rb = unchecked::bond_radius(r1, r2, lambda);
   const Real p = unchecked::cap_height(r1, rb) + unchecked::cap_height(r2, rb);
   if (!(p > Real(0) && std::isfinite(p)))
     throw_invalid("lambda", lambda, "",
                   "must be large enough that the bond's cap heights lambda^2 r / 2 do not underflow");
+  if (!(m_floor * unchecked::bond_width(r1, r2, lambda) > Real(0)))
+    throw_invalid("m_floor", m_floor, "", "must be large enough that m_floor w_MH does not underflow");
 }
 
 template <class Real>
@@ -467,7 +470,7 @@ void require_bond_stiffness_inputs(Real E_b, Real nu_b, Real r1, Real r2, Real g
   require_finite("gap", gap, "m");
   require_in_range("lambda", lambda, Real(0), Real(1), "", /*lo_open=*/true);
   require_positive("m_floor", m_floor, "");
-  require_resolvable_bond(r1, r2, lambda);
+  require_resolvable_bond(r1, r2, lambda, m_floor);
 }
 
 template <class Real>
