@@ -188,6 +188,7 @@ class Simulation {
   void generate();
   void load_sample(std::string file);
   void set_masses();
+  void check_records(const std::string& source) const;
   template <class Archive> void serialise_state(Archive& a);
   template <class Archive> void serialise_timers(Archive& a);
 

@@ -558,8 +558,57 @@ void Simulation::restore(const std::string& bytes, const std::string& source) {
   if (rd.at != bytes.size())
     throw checkpoint_error("checkpoint '" + source + "': " + std::to_string(bytes.size() - rd.at) +
                            " bytes left after the last record (written by another version of thmc_dem?)");
+  s.check_records(source);
   s.set_masses();
   *this = std::move(s);
+}
+
+// A checkpoint whose checksums hold can still carry records that do not fit together (written by
+// a damaged program, or altered and resealed): refuse those before the first step reads them.
+void Simulation::check_records(const std::string& source) const {
+  const auto refuse = [&](const std::string& what) {
+    throw checkpoint_error("checkpoint '" + source + "': inconsistent records: " + what);
+  };
+  const auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return std::string(text);
+  };
+  const std::size_t n = r_.size();
+  const std::vector<Vec>* per_particle[] = {&x_, &v_, &w_, &f_, &t_, &x_ref_};
+  for (const std::vector<Vec>* a : per_particle)
+    if (a->size() != n) refuse(std::to_string(a->size()) + " vectors for " + std::to_string(n) + " particles");
+  if (stress_share_.size() != n && !stress_share_.empty())
+    refuse(std::to_string(stress_share_.size()) + " stress shares for " + std::to_string(n) + " particles");
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(r_[k] > 0 && std::isfinite(r_[k]))) refuse("particle " + std::to_string(k) + " has radius " + number(r_[k]) + " m");
+    for (const std::vector<Vec>* a : per_particle) {
+      const Vec& u = (*a)[k];
+      if (!(std::isfinite(u.x) && std::isfinite(u.y) && std::isfinite(u.z)))
+        refuse("particle " + std::to_string(k) + " has a non-finite position, velocity or force");
+    }
+  }
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const Contact& k = contacts_[c];
+    if (!(k.i < k.j && k.j < n))
+      refuse("contact " + std::to_string(c) + " joins particles " + std::to_string(k.i) + " and " +
+             std::to_string(k.j) + " of " + std::to_string(n));
+    if (k.bond < -1 || (k.bond >= 0 && std::size_t(k.bond) >= bonds_.size()))
+      refuse("contact " + std::to_string(c) + " refers to bond " + std::to_string(k.bond) + " of " +
+             std::to_string(bonds_.size()));
+    try {
+      thmc::validate_state(k.state);
+    } catch (const thmc::invalid_argument& e) {
+      refuse("contact " + std::to_string(c) + ": " + e.what());
+    }
+  }
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (!(bonds_[b].i < bonds_[b].j && bonds_[b].j < n))
+      refuse("bond " + std::to_string(b) + " joins particles " + std::to_string(bonds_[b].i) + " and " +
+             std::to_string(bonds_[b].j) + " of " + std::to_string(n));
+  if (static_cast<unsigned>(stage_) > static_cast<unsigned>(Stage::done))
+    refuse("stage code " + std::to_string(static_cast<unsigned>(stage_)));
+  if (!(dt_ >= 0 && std::isfinite(dt_))) refuse("time step " + number(dt_) + " s");
 }
 
 }  // namespace dem

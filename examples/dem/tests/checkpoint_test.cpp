@@ -247,6 +247,49 @@ TEST_F(Checkpoints, FlippedBitIsRefusedAndNamed) {
   EXPECT_TRUE(refusal(sim, b, "intact.bin").empty());  // the undamaged file loads
 }
 
+// Records whose checksums hold but which do not fit together (a radius below zero, a contact or
+// bond naming a particle that does not exist), as an altered and resealed file carries them: the
+// reader refuses them, naming the record, instead of crashing in the first step.
+TEST_F(Checkpoints, ResealedInconsistentRecordsAreRefused) {
+  Simulation s(base());
+  s.advance(600);
+  const std::string good = s.checkpoint();
+  ASSERT_FALSE(s.contacts().empty());
+  const auto reseal = [](std::string& b) {
+    patch<std::uint32_t>(b, fmt::payload_crc_at, fmt::crc32(b.data() + fmt::header_size, b.size() - fmt::header_size));
+    reseal_header(b);
+  };
+  const auto find_bytes = [&](const void* p, std::size_t n) {
+    return good.find(std::string(static_cast<const char*>(p), n), fmt::header_size);
+  };
+  Simulation reader(base());
+  {  // the first particle's radius, made negative
+    const double r0 = s.radii()[0];
+    const std::size_t at = find_bytes(&r0, sizeof r0);
+    ASSERT_NE(at, std::string::npos);
+    std::string b = good;
+    patch<double>(b, at, -r0);
+    reseal(b);
+    const std::string why = refusal(reader, b, "negative-radius.bin");
+    EXPECT_TRUE(contains(why, "'negative-radius.bin'")) << why;
+    EXPECT_TRUE(contains(why, "inconsistent records: particle")) << why;
+    EXPECT_TRUE(contains(why, "radius -")) << why;
+  }
+  {  // the first contact's (i, j) made to name a particle beyond the last
+    const std::uint32_t ij[2] = {s.contacts()[0].i, s.contacts()[0].j};
+    const std::size_t at = find_bytes(ij, sizeof ij);
+    ASSERT_NE(at, std::string::npos);
+    std::string b = good;
+    patch<std::uint32_t>(b, at + sizeof(std::uint32_t), std::uint32_t(s.size() + 7));
+    reseal(b);
+    const std::string why = refusal(reader, b, "missing-particle.bin");
+    EXPECT_TRUE(contains(why, "'missing-particle.bin'")) << why;
+    EXPECT_TRUE(contains(why, "joins particles")) << why;
+    EXPECT_TRUE(contains(why, "of " + std::to_string(s.size()))) << why;
+  }
+  EXPECT_EQ(refusal(reader, good, "good.bin"), "");  // the unaltered checkpoint loads
+}
+
 TEST_F(Checkpoints, OtherVersionIsRefusedAndNamed) {
   // Breaks: the format version (an older "THMCDEM2" file, a newer "THMCDEM4"), the contact state of
   // another feature composition (size and layout, as a build of another thmc would write), a layout
