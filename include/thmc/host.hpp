@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <type_traits>
 
 #include "thmc/bond/geometry.hpp"
@@ -225,6 +226,9 @@ void validate(const PairKinematics<Real>& k) {
 
 /// Model::step with every input checked first (parameters, state, kinematics, dt >= 0 finite):
 /// for hosts that take input from outside. Kernels in a host's loop call Model::step directly.
+/// Inputs that pass their checks can still lie beyond the range where the step is representable
+/// (a stored force of 1e300 N, a stiffness ratio of 1e-310): then the forces or the new state are
+/// not finite, and checked_step throws instead of returning them.
 template <class Model, class Real>
 typename Model::StepResult checked_step(const typename Model::Parameters& params, const typename Model::State& old,
                                         const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) {
@@ -232,7 +236,32 @@ typename Model::StepResult checked_step(const typename Model::Parameters& params
   validate_state(old);
   validate(kin);
   detail::require_non_negative("dt", dt, "s");
-  return Model::step(params, old, kin, dt, step_index);
+  const typename Model::StepResult r = Model::step(params, old, kin, dt, step_index);
+  bool finite = true;
+  Real bad = Real(0);
+  auto check = [&finite, &bad](Real x) {
+    if (finite && !std::isfinite(x)) finite = false, bad = x;
+  };
+  for (const Vec3<Real>* v : {&r.forces.force_i, &r.forces.bond_force_i, &r.forces.torque_i, &r.forces.torque_j}) {
+    check(v->x);
+    check(v->y);
+    check(v->z);
+  }
+  for_each_field(r.state, [&check](const FieldInfo&, const auto& v) {
+    using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
+    if constexpr (std::is_floating_point_v<V>) {
+      check(v);
+    } else if constexpr (!std::is_enum_v<V> && !std::is_integral_v<V>) {
+      check(v.x);
+      check(v.y);
+      check(v.z);
+    }
+  });
+  if (!finite)
+    detail::throw_invalid("result of checked_step", bad, "",
+                          "must be finite: the parameters, state, kinematics or dt lie beyond the range where the "
+                          "step is representable");
+  return r;
 }
 
 }  // namespace thmc

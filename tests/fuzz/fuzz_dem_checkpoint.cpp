@@ -1,10 +1,7 @@
 // libFuzzer target: the reference DEM's checkpoint reader, through its public entry point
 // dem::Simulation::resume (examples/dem/src/protocol.cpp). Bytes in: either dem::config_error
 // (a clear message; checkpoint_error is one), or a restored simulation whose arrays agree in size
-// and whose contact and bond records refer to existing particles and bonds. The reader does not
-// check the records yet (see tests/fuzz/README.md, known findings): the record checks are made
-// with FUZZ_STRICT=1; without it, only crashes, sanitizer reports and exceptions other than
-// config_error are findings.
+// and whose contact and bond records refer to existing particles and bonds, with positive radii.
 //
 // Every input is read twice: as it is (the header and its checksums), and resealed, i.e. with
 // the payload size and both CRC-32s of dem::checkpoint_format recomputed, so that mutations reach
@@ -21,11 +18,6 @@
 #include "fuzz_common.hpp"
 
 namespace {
-
-bool strict() {
-  static const bool on = std::getenv("FUZZ_STRICT") != nullptr;
-  return on;
-}
 
 std::string checkpoint_path() {
   static const std::string path = [] {
@@ -79,7 +71,7 @@ void read_back(const std::string& path, const std::uint8_t* data, std::size_t si
   write_file(path, data, size);
   try {
     const dem::Simulation s = dem::Simulation::resume(path, {});
-    if (strict()) expect_consistent(s);
+    expect_consistent(s);
     if (fuzz::tracing())
       std::fprintf(stderr, "restored: step %lld, stage %d, %zu particles, %zu contacts, %zu bonds\n",
                    static_cast<long long>(s.step_index()), static_cast<int>(s.stage()), s.size(), s.contacts().size(),

@@ -1,7 +1,8 @@
 // libFuzzer target: validate() of every parameter struct, validate(PairKinematics),
 // validate_state and checked_step (include/thmc/host.hpp) on arbitrary numbers, for every
 // composition under test. A validation either throws thmc::invalid_argument or accepts; an
-// accepted checked_step returns finite forces and a state that passes validate_state again.
+// accepted checked_step returns finite forces and a state that passes validate_state again (at
+// any magnitudes: checked_step throws for a step that is not representable).
 #include <thmc/bond.hpp>
 
 #include "fuzz_models.hpp"
@@ -26,16 +27,10 @@ void run(fuzz::Input& in) {
   call_checked("validate(particle parameters)", [&] { thmc::validate(params.particle); });
   call_checked("validate(kinematics)", [&] { thmc::validate(kin); });
   call_checked("validate_state", [&] { thmc::validate_state(state); });
-  // Outside moderate magnitudes a valid input may still overflow (a reported limitation of the
-  // checks): there only the sanitizers watch, unless FUZZ_STRICT=1.
-  const bool check = fuzz::strict() || (fuzz::moderate_fields(state) && fuzz::moderate_fields(kin) &&
-                                        fuzz::moderate_table(params.particle) && fuzz::moderate_table(params) &&
-                                        std::fabs(double(dt)) <= fuzz::moderate_limit<Real>());
   fuzz::print_fields("kinematics", kin);
   fuzz::print_fields("state", state);
   call_checked("checked_step", [&] {
     const auto r = thmc::checked_step<Model>(params, state, kin, dt, step_index);
-    if (!check) return;
     fuzz::expect_finite_forces("checked_step", r.forces);
     fuzz::expect_valid_state("checked_step", r.state);
     thmc::validate_state(r.state);  // must not throw
