@@ -199,14 +199,56 @@ struct ContactBatch {
   }
 
   /// Loads count (1..W) contacts into the blocks; lanes count..W-1 repeat contact 0 (their
-  /// results are computed and never stored: the masked remainder of an array).
+  /// results are computed and never stored: the masked remainder of an array). Each field is
+  /// gathered into a vector and stored whole (no narrow stores read back by wide loads).
   static void load(StateBlock& s, KinematicsBlock& k, const State* states, const PairKinematics<Real>* kinematics,
                    std::size_t count) noexcept {
     THMC_ASSERT(count >= 1 && count <= width);
-    for (std::size_t l = 0; l < width; ++l) {
-      const std::size_t c = l < count ? l : 0;
-      set_lane(s, l, states[c]);
-      set_lane(k, l, kinematics[c]);
+    const auto fill = [count](Lanes<Real, Abi>& to, const auto* from, auto field) {
+      st(V([&](auto l) { return field(from[l < count ? std::size_t(l) : 0]); }), to);
+    };
+    const auto fill3 = [&](Lanes3<Real, Abi>& to, const auto* from, auto field) {
+      fill(to.x, from, [&](const auto& a) { return field(a).x; });
+      fill(to.y, from, [&](const auto& a) { return field(a).y; });
+      fill(to.z, from, [&](const auto& a) { return field(a).z; });
+    };
+    using K = PairKinematics<Real>;
+    fill3(k.position_i, kinematics, [](const K& a) { return a.position_i; });
+    fill3(k.position_j, kinematics, [](const K& a) { return a.position_j; });
+    fill3(k.velocity_i, kinematics, [](const K& a) { return a.velocity_i; });
+    fill3(k.velocity_j, kinematics, [](const K& a) { return a.velocity_j; });
+    fill3(k.angular_velocity_i, kinematics, [](const K& a) { return a.angular_velocity_i; });
+    fill3(k.angular_velocity_j, kinematics, [](const K& a) { return a.angular_velocity_j; });
+    fill(k.radius_i, kinematics, [](const K& a) { return a.radius_i; });
+    fill(k.radius_j, kinematics, [](const K& a) { return a.radius_j; });
+    fill3(s.normal, states, [](const State& a) { return a.normal; });
+    fill(s.gap, states, [](const State& a) { return a.gap; });
+    fill3(s.particle_shear_force, states, [](const State& a) { return a.particle_shear_force; });
+    if constexpr (has_rolling)
+      fill3(s.particle_rolling_moment, states, [](const State& a) { return a.particle_rolling_moment; });
+    if constexpr (has_twisting)
+      fill(s.particle_twisting_moment, states, [](const State& a) { return a.particle_twisting_moment; });
+    if constexpr (has_bond) {
+      fill(s.normal_stiffness, states, [](const State& a) { return a.bond.normal_stiffness; });
+      fill(s.rolling_stiffness, states, [](const State& a) { return a.bond.rolling_stiffness; });
+      fill(s.tensile_resistance, states, [](const State& a) { return a.bond.tensile_resistance; });
+      fill(s.compressive_resistance, states, [](const State& a) { return a.bond.compressive_resistance; });
+      fill(s.bond_radius, states, [](const State& a) { return a.bond.bond_radius; });
+      fill(s.bond_normal_force, states, [](const State& a) { return a.bond_normal_force; });
+      fill3(s.bond_shear_force, states, [](const State& a) { return a.bond_shear_force; });
+      if constexpr (has_rolling)
+        fill3(s.bond_rolling_moment, states, [](const State& a) { return a.bond_rolling_moment; });
+      if constexpr (has_twisting)
+        fill(s.bond_twisting_moment, states, [](const State& a) { return a.bond_twisting_moment; });
+      if constexpr (has_environment_updates)
+        fill(s.bond_youngs_modulus, states, [](const State& a) { return a.bond_youngs_modulus; });
+      for (std::size_t l = 0; l < width; ++l) {
+        const State& a = states[l < count ? l : 0];
+        s.breakage_step[l] = a.breakage_step;
+        s.bond_status[l] = a.bond_status;
+        s.failure_side[l] = a.failure_side;
+        s.failure_term[l] = a.failure_term;
+      }
     }
   }
   /// Writes lanes 0..count-1 back.
@@ -237,10 +279,57 @@ struct ContactBatch {
   /// written. Returns the lanes whose bond broke in this step (bit l for lane l).
   static std::uint64_t update(const Parameters& params, StateBlock& s, const KinematicsBlock& k, Real dt,
                               std::int64_t step_index, ForcesBlock& out) noexcept {
+    const KinematicsPacks kin{load3(k.position_i), load3(k.position_j),         load3(k.velocity_i),
+                              load3(k.velocity_j), load3(k.angular_velocity_i), load3(k.angular_velocity_j),
+                              ld(k.radius_i),      ld(k.radius_j)};
+    return advance(params, s, kin, dt, step_index, out);
+  }
+
+  /// The spheres' arrays of a host (indexed by the contacts' sphere indices).
+  struct Spheres {
+    const Vec3<Real>* position;
+    const Vec3<Real>* velocity;
+    const Vec3<Real>* angular_velocity;
+    const Real* radius;
+  };
+  /// The same step with the kinematics gathered straight from the spheres' arrays into the
+  /// vector lanes: contact l of the block (l < count, 1 <= count <= W) is the pair i[l], j[l];
+  /// lanes count..W-1 repeat contact 0 (the state block's lanes there are padding).
+  static std::uint64_t update(const Parameters& params, StateBlock& s, const Spheres& spheres, const std::uint32_t* i,
+                              const std::uint32_t* j, std::size_t count, Real dt, std::int64_t step_index,
+                              ForcesBlock& out) noexcept {
+    THMC_ASSERT(count >= 1 && count <= width);
+    const auto gather3 = [&](const Vec3<Real>* a, const std::uint32_t* index) {
+      return P3{V([&](auto l) { return a[index[l < count ? std::size_t(l) : 0]].x; }),
+                V([&](auto l) { return a[index[l < count ? std::size_t(l) : 0]].y; }),
+                V([&](auto l) { return a[index[l < count ? std::size_t(l) : 0]].z; })};
+    };
+    const KinematicsPacks kin{gather3(spheres.position, i),
+                              gather3(spheres.position, j),
+                              gather3(spheres.velocity, i),
+                              gather3(spheres.velocity, j),
+                              gather3(spheres.angular_velocity, i),
+                              gather3(spheres.angular_velocity, j),
+                              V([&](auto l) { return spheres.radius[i[l < count ? std::size_t(l) : 0]]; }),
+                              V([&](auto l) { return spheres.radius[j[l < count ? std::size_t(l) : 0]]; })};
+    return advance(params, s, kin, dt, step_index, out);
+  }
+
+ private:
+  using V = simd::pack<Real, Abi>;
+  using M = simd::mask<Real, Abi>;
+  using P3 = detail::Pack3<V>;
+  struct KinematicsPacks {
+    P3 position_i, position_j, velocity_i, velocity_j, angular_velocity_i, angular_velocity_j;
+    V radius_i, radius_j;
+  };
+
+  static std::uint64_t advance(const Parameters& params, StateBlock& s, const KinematicsPacks& k, Real dt,
+                               std::int64_t step_index, ForcesBlock& out) noexcept {
     const V zero(Real(0)), one(Real(1)), half(Real(0.5)), vdt(dt);
 
     // contact_frame(k, old normal)
-    const P3 d = load3(k.position_j) - load3(k.position_i);
+    const P3 d = k.position_j - k.position_i;
     const V distance = simd::sqrt(dot(d, d));
     const P3 old_normal = load3(s.normal);
     const V old_gap = ld(s.gap);
@@ -252,12 +341,12 @@ struct ContactBatch {
     n.x = simd::select(resolved, d.x * inverse, simd::select(have_fallback, old_normal.x, zero));
     n.y = simd::select(resolved, d.y * inverse, simd::select(have_fallback, old_normal.y, zero));
     n.z = simd::select(resolved, d.z * inverse, simd::select(have_fallback, old_normal.z, one));
-    const V radius_i = ld(k.radius_i), radius_j = ld(k.radius_j);
+    const V radius_i = k.radius_i, radius_j = k.radius_j;
     const V gap = distance - (radius_i + radius_j);
     const V lever_i = radius_i + gap * half;  // gap / 2, exact either way
     const V lever_j = radius_j + gap * half;
-    const P3 w_i = load3(k.angular_velocity_i), w_j = load3(k.angular_velocity_j);
-    const P3 dv = load3(k.velocity_i) - load3(k.velocity_j);
+    const P3 w_i = k.angular_velocity_i, w_j = k.angular_velocity_j;
+    const P3 dv = k.velocity_i - k.velocity_j;
     const P3 v_rel = dv + cross(w_i * lever_i + w_j * lever_j, n);
     const V approach_rate = dot(dv, n);
     const P3 tangential_velocity = v_rel - n * dot(v_rel, n);
@@ -419,10 +508,6 @@ struct ContactBatch {
     return broke;
   }
 
- private:
-  using V = simd::pack<Real, Abi>;
-  using M = simd::mask<Real, Abi>;
-  using P3 = detail::Pack3<V>;
   struct Rotation {  // HistoryRotation, lane by lane
     P3 normal_sum;
     V tilt_scale;

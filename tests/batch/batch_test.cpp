@@ -12,8 +12,8 @@
 // and term are compared, and the number of bit-identical steps is printed with the worst
 // relative difference.
 //
-// THMC_BATCH_CONTACTS sets the contacts per composition (default 100003, odd so that blocks end in a remainder; 1e6 for the full run),
-// THMC_BATCH_SEED the seed; THMC_BATCH_EXACT=1 makes any difference in any bit a failure (what a
+// THMC_BATCH_CONTACTS sets the contacts per composition (default 100003, odd so that blocks end
+// in a remainder; 20003 under AddressSanitizer; 1e6 for the full run), THMC_BATCH_SEED the seed; THMC_BATCH_EXACT=1 makes any difference in any bit a failure (what a
 // build without floating-point contraction gives).
 #include <thmc/batch.hpp>
 #include <thmc/host.hpp>
@@ -92,6 +92,12 @@ void add_forces(Fields& out, const thmc::ContactForces<Real>& f) {
   add_field(out, "torque_i", f.torque_i);
   add_field(out, "torque_j", f.torque_j);
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long long kDefaultContacts = 20003;  // instrumented: the same cases, fewer contacts
+#else
+constexpr long long kDefaultContacts = 100003;
+#endif
 
 bool exact_mode() {
   static const bool exact = env_number("THMC_BATCH_EXACT", 0) != 0;
@@ -290,7 +296,7 @@ void run_equality(const char* label, std::size_t divisor) {
   using Model = typename Batch::Model;
   using State = typename Model::State;
   const auto contacts =
-      std::max<std::size_t>(1, static_cast<std::size_t>(env_number("THMC_BATCH_CONTACTS", 100003)) / divisor);
+      std::max<std::size_t>(1, static_cast<std::size_t>(env_number("THMC_BATCH_CONTACTS", kDefaultContacts)) / divisor);
   const auto seed = static_cast<std::uint64_t>(env_number("THMC_BATCH_SEED", 20261216));
   const double tol = std::is_same_v<Real, double> ? 1e-14 : 8 * std::numeric_limits<float>::epsilon();
 
@@ -325,6 +331,19 @@ void run_equality(const char* label, std::size_t divisor) {
     }
   }
   batched = scalar;
+  // A third path: states kept in SoA blocks, kinematics gathered from sphere arrays (sphere 2c is
+  // contact c's i, 2c + 1 its j); it must give the AoS path's bits.
+  const std::size_t W = Batch::width;
+  std::vector<typename Batch::StateBlock> blocks((contacts + W - 1) / W);
+  for (std::size_t c = 0; c < blocks.size() * W; ++c) Batch::set_lane(blocks[c / W], c % W, scalar[c < contacts ? c : 0]);
+  std::vector<thmc::Vec3<Real>> sx(2 * contacts), sv(2 * contacts), sw(2 * contacts);
+  std::vector<Real> sr(2 * contacts);
+  std::vector<std::uint32_t> index_i(contacts), index_j(contacts);
+  for (std::size_t c = 0; c < contacts; ++c) {
+    index_i[c] = static_cast<std::uint32_t>(2 * c);
+    index_j[c] = static_cast<std::uint32_t>(2 * c + 1);
+  }
+  long long gathered_mismatches = 0;
 
   const thmc::ContactParameters<Real> params{};
   std::vector<thmc::PairKinematics<Real>> kin(contacts);
@@ -345,6 +364,7 @@ void run_equality(const char* label, std::size_t divisor) {
                                              static_cast<Real>(pb.bond_radius)};
           scalar[c] = Model::create_bond(scalar[c], b, Real(3e9));
           batched[c] = Model::create_bond(batched[c], b, Real(3e9));
+          Batch::set_lane(blocks[c / W], c % W, Model::create_bond(Batch::get_lane(blocks[c / W], c % W), b, Real(3e9)));
         }
       }
     }
@@ -379,6 +399,33 @@ void run_equality(const char* label, std::size_t divisor) {
     }
     Batch::update(params, batched.data(), kin.data(), contacts, dt, step, f_batch.data());
     for (std::size_t c = 0; c < contacts; ++c) {
+      sx[2 * c] = kin[c].position_i;
+      sx[2 * c + 1] = kin[c].position_j;
+      sv[2 * c] = kin[c].velocity_i;
+      sv[2 * c + 1] = kin[c].velocity_j;
+      sw[2 * c] = kin[c].angular_velocity_i;
+      sw[2 * c + 1] = kin[c].angular_velocity_j;
+      sr[2 * c] = kin[c].radius_i;
+      sr[2 * c + 1] = kin[c].radius_j;
+    }
+    const typename Batch::Spheres spheres{sx.data(), sv.data(), sw.data(), sr.data()};
+    for (std::size_t bl = 0; bl < blocks.size(); ++bl) {
+      const std::size_t first = bl * W, count = std::min(W, contacts - first);
+      typename Batch::ForcesBlock fb;
+      const std::uint64_t broke = Batch::update(params, blocks[bl], spheres, index_i.data() + first,
+                                                index_j.data() + first, count, dt, step, fb);
+      for (std::size_t l = 0; l < count; ++l) {
+        const State st = Batch::get_lane(blocks[bl], l);
+        const thmc::ContactForces<Real> fl = Batch::get_lane(fb, l);
+        const bool broke_here = ((broke >> l) & 1u) != 0;
+        bool broke_now = false;  // recorded in this step
+        if constexpr (Model::has_bond)
+          broke_now = st.bond_status == thmc::BondStatus::broken && st.breakage_step == step;
+        gathered_mismatches += std::memcmp(&st, &batched[first + l], sizeof st) != 0 ||
+                               std::memcmp(&fl, &f_batch[first + l], sizeof fl) != 0 || broke_here != broke_now;
+      }
+    }
+    for (std::size_t c = 0; c < contacts; ++c) {
       Fields a = flatten(scalar[c]), b = flatten(batched[c]);
       add_forces(a, f_scalar[c]);
       add_forces(b, f_batch[c]);
@@ -390,6 +437,7 @@ void run_equality(const char* label, std::size_t divisor) {
     for (Pair& p : pairs) advance(p, rng);
   }
   EXPECT_EQ(failures, 0) << label;
+  EXPECT_EQ(gathered_mismatches, 0) << label << ": SoA blocks with gathered kinematics differ from the AoS path";
   std::printf("%s: W = %zu, %zu contacts x %d steps: %lld of %lld values bit-identical, worst relative "
               "difference %.3g (%s)\n",
               label, Batch::width, contacts, kSteps, cmp.identical, cmp.values, cmp.worst, cmp.worst_field);

@@ -57,10 +57,20 @@ inline pack<Real, Abi> select(const mask<Real, Abi>& m, const pack<Real, Abi>& a
   stdx::where(m, r) = a;
   return r;
 }
+// g++ 12's AVX-512 sqrt intrinsic reads a deliberately undefined register and warns about it
+// (-Wuninitialized, GCC PR 105593) wherever it is inlined: silenced here, for this call only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <class Real, class Abi>
 inline pack<Real, Abi> sqrt(const pack<Real, Abi>& v) noexcept {
   return stdx::sqrt(v);
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 template <class Real, class Abi>
 inline pack<Real, Abi> fabs(const pack<Real, Abi>& v) noexcept {
   return stdx::fabs(v);
