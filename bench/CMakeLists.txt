@@ -8,7 +8,7 @@ if(THMC_BENCH_NATIVE)
   target_compile_options(thmc_bench_options INTERFACE -march=native)
 endif()
 
-add_executable(thmc_contact_bench contact_bench.cpp)
+add_executable(thmc_contact_bench contact_bench.cpp batch_bench.cpp)
 target_link_libraries(thmc_contact_bench PRIVATE thmc::thmc thmc_bench_options benchmark::benchmark)
 
 add_executable(thmc_accuracy_cost accuracy_cost.cpp)
