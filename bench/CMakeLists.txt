@@ -20,3 +20,6 @@ target_link_libraries(thmc_physics_bench PRIVATE thmc::thmc thmc_bench_options b
 
 add_executable(thmc_instruction_count instruction_count.cpp)
 target_link_libraries(thmc_instruction_count PRIVATE thmc::thmc thmc_bench_options)
+
+add_executable(thmc_batch_instruction_count batch_instruction_count.cpp)
+target_link_libraries(thmc_batch_instruction_count PRIVATE thmc::thmc thmc_bench_options)
