@@ -94,9 +94,10 @@ class Input {
     return table[byte() % (sizeof table / sizeof table[0])];
   }
 
-  /// Mostly a value in [lo, hi] (uniform, or log-uniform when both are > 0, or an end point
-  /// nudged by a few ulps), sometimes a raw bit pattern or a special value.
+  /// Mostly a value in [lo, hi] (uniform, or log-uniform when both are > 0, or an end point,
+  /// or an end point moved outwards by one ulp), sometimes a raw bit pattern or a special value.
   double real(double lo, double hi) { return traced(real_untraced(lo, hi)); }
+  /// A value inside [lo, hi] (never raw): for inputs that must stay valid.
   double within(double lo, double hi) { return traced(within_untraced(lo, hi)); }
 
  private:
@@ -128,7 +129,6 @@ class Input {
     }
   }
 
-  /// A value inside [lo, hi] (never raw): for inputs that must stay valid.
   double within_untraced(double lo, double hi) {
     const std::uint8_t mode = byte();
     if (mode % 4 == 0 && lo > 0 && hi > lo) return lo * std::pow(hi / lo, unit());

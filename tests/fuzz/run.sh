@@ -55,9 +55,12 @@ if [ "$merge" -eq 1 ]; then
     # regression inputs of past findings (regress-*) and seeds (seed_*) are kept as they are; the
     # merge adds what brings coverage beyond them
     find "$corpus" -maxdepth 1 -type f \( -name 'regress-*' -o -name 'seed_*' \) -exec cp {} "$corpus.merged/" \;
+    # candidates: the corpus and the new inputs up to 4 KB (the seeds stand for the larger ones)
+    rm -rf "$build/candidates/$t" && mkdir -p "$build/candidates/$t"
+    find "$corpus" "$build/work/$t" -maxdepth 1 -type f -size -4097c -exec cp {} "$build/candidates/$t/" \;
     # -use_counters=0: an input is kept for a new edge, not for a new hit count of an edge (a
     # corpus of a few hundred KB in all; fuzzing grows the counts back in minutes)
-    "$build/$t" -merge=1 -use_counters=0 -timeout=10 "$corpus.merged" "$corpus" "$build/work/$t" \
+    "$build/$t" -merge=1 -use_counters=0 -timeout=10 "$corpus.merged" "$build/candidates/$t" \
       > "$build/logs/$t.merge.log" 2>&1 ||
       { tail -30 "$build/logs/$t.merge.log" >&2; exit 1; }
     rm -rf "$corpus" && mv "$corpus.merged" "$corpus"
