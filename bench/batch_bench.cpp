@@ -179,7 +179,42 @@ void run_batch(benchmark::State& bm, double gap, BatchBonds bonds) {
   }
 }
 
+// The kernel alone: states and kinematics already in SoA blocks (no gather, no scatter), the floor
+// of what a host that keeps its kinematics blocked would pay.
+template <class Real, unsigned Features>
+void run_kernel(benchmark::State& bm, double gap, BatchBonds bonds) {
+  using Batch = thmc::batch::ContactBatch<Real, Features>;
+  using Model = typename Batch::Model;
+  const auto contacts = static_cast<std::size_t>(bm.range(0));
+  const std::size_t W = Batch::width, n_blocks = (contacts + W - 1) / W;
+  BatchScene<Real> s = batch_scene<Real>(contacts, gap);
+  const std::vector<typename Model::State> states0 = initial_states<Model>(contacts, bonds);
+  std::vector<typename Batch::StateBlock> blocks(n_blocks);
+  std::vector<typename Batch::KinematicsBlock> kin(n_blocks);
+  std::vector<typename Batch::ForcesBlock> out(n_blocks);
+  for (std::size_t c = 0; c < n_blocks * W; ++c) {
+    const std::size_t k = c < contacts ? c : 0;
+    const std::uint32_t i = s.i[k], j = s.j[k];
+    Batch::set_lane(blocks[c / W], c % W, states0[k]);
+    Batch::set_lane(kin[c / W], c % W, {s.x[i], s.x[j], s.v[i], s.v[j], s.w[i], s.w[j], s.r[i], s.r[j]});
+  }
+  const typename Model::Parameters params{};
+  std::int64_t step = 0;
+  for (auto _ : bm) {
+    for (std::size_t b = 0; b < n_blocks; ++b) Batch::update(params, blocks[b], kin[b], Real(1e-8), step, out[b]);
+    ++step;
+    benchmark::ClobberMemory();
+  }
+  bm.SetItemsProcessed(static_cast<std::int64_t>(bm.iterations() * contacts));
+  bm.counters["lanes"] = static_cast<double>(W);
+  bm.counters["ns_per_contact"] = benchmark::Counter(
+      static_cast<double>(bm.iterations() * contacts), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 namespace f = thmc::feature;
+void BM_ParticleContactBatchKernel(benchmark::State& bm) { run_kernel<double, f::particle_only>(bm, -1e-7, BatchBonds::none); }
+void BM_BondedContactFullBatchKernel(benchmark::State& bm) { run_kernel<double, f::full>(bm, 1e-7, BatchBonds::intact); }
+void BM_BondedContactFullBatchKernelFloat(benchmark::State& bm) { run_kernel<float, f::full>(bm, 1e-7, BatchBonds::intact); }
 void BM_ParticleContactBatch(benchmark::State& bm) { run_batch<double, f::particle_only>(bm, -1e-7, BatchBonds::none); }
 void BM_ParticleContactNoRollingTwistingBatch(benchmark::State& bm) { run_batch<double, 0>(bm, -1e-7, BatchBonds::none); }
 void BM_BondedContactFullBatch(benchmark::State& bm) { run_batch<double, f::full>(bm, 1e-7, BatchBonds::intact); }
@@ -196,5 +231,8 @@ THMC_BATCH_BENCH(BM_BondedContactFullOverlapBatch);
 THMC_BATCH_BENCH(BM_BondedContactBrokenBatch);
 THMC_BATCH_BENCH(BM_ParticleContactBatchFloat);
 THMC_BATCH_BENCH(BM_BondedContactFullBatchFloat);
+THMC_BATCH_BENCH(BM_ParticleContactBatchKernel);
+THMC_BATCH_BENCH(BM_BondedContactFullBatchKernel);
+THMC_BATCH_BENCH(BM_BondedContactFullBatchKernelFloat);
 
 }  // namespace
