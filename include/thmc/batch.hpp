@@ -408,24 +408,42 @@ struct ContactBatch {
       const V normal_force = kn * (-gap);
       const P3 shear = cap3(rotate(r, load3(s.particle_shear_force)) - m_tangential * (ks * vdt),
                             V(pp.friction) * normal_force);
-      store3(select3(touching, shear, shear_i), s.particle_shear_force);
-      shear_i = select3(touching, shear, shear_i);
-      particle_force = select3(touching, n * (-normal_force) + shear, particle_force);
+      // A block touching in every lane (the common case) takes no selects.
+      const bool all_touching = simd::all(touching);
+      if (all_touching) {
+        store3(shear, s.particle_shear_force);
+        shear_i = shear;
+        particle_force = n * (-normal_force) + shear;
+      } else {
+        store3(select3(touching, shear, shear_i), s.particle_shear_force);
+        shear_i = select3(touching, shear, shear_i);
+        particle_force = select3(touching, n * (-normal_force) + shear, particle_force);
+      }
       if constexpr (has_rolling) {
         const V k_rolling = V(Real(0.25)) * kn * Rc * Rc;
         const P3 m = cap3(rotate(r, load3(s.particle_rolling_moment)) - m_rolling * (k_rolling * vdt),
                           V(Real(0.25) * pp.crushing_coefficient) * normal_force * Rc);
-        const P3 zero3{zero, zero, zero};
-        store3(select3(touching, m, zero3), s.particle_rolling_moment);
-        add3(touching, moment, m);
+        if (all_touching) {
+          store3(m, s.particle_rolling_moment);
+          moment = moment + m;
+        } else {
+          const P3 zero3{zero, zero, zero};
+          store3(select3(touching, m, zero3), s.particle_rolling_moment);
+          add3(touching, moment, m);
+        }
       }
       if constexpr (has_twisting) {
         const V k_twisting = V(Real(0.5)) * ks * Rc * Rc;
         const V t = ld(s.particle_twisting_moment) - k_twisting * m_twisting * vdt;
         const V cap = V(Real(0.65) * pp.friction) * normal_force * Rc;
         const V capped = simd::select(simd::fabs(t) <= cap, t, simd::copysign(cap, t));
-        st(simd::select(touching, capped, zero), s.particle_twisting_moment);
-        add3(touching, moment, n * capped);
+        if (all_touching) {
+          st(capped, s.particle_twisting_moment);
+          moment = moment + n * capped;
+        } else {
+          st(simd::select(touching, capped, zero), s.particle_twisting_moment);
+          add3(touching, moment, n * capped);
+        }
       }
     } else {
       const P3 zero3{zero, zero, zero};
@@ -471,18 +489,30 @@ struct ContactBatch {
         const V capacity = rb2 * (V(Real(4)) * (rt + normal_force) * (rc - normal_force));
         const M breaking = intact && !(load_terms < capacity);
         const M holding = intact && !breaking;
-        // intact: the new values; breaking: cleared; not intact: unchanged.
+        // intact: the new values; breaking: cleared; not intact: unchanged. A block holding in
+        // every lane (the common case) takes no selects.
         const P3 zero3{zero, zero, zero};
-        st(simd::select(holding, normal_force, simd::select(breaking, zero, old_normal_force)), s.bond_normal_force);
-        store3(select3(holding, shear, select3(breaking, zero3, old_shear)), s.bond_shear_force);
-        if constexpr (has_rolling)
-          store3(select3(holding, rolling, select3(breaking, zero3, old_rolling)), s.bond_rolling_moment);
-        if constexpr (has_twisting)
-          st(simd::select(holding, twisting, simd::select(breaking, zero, old_twisting)), s.bond_twisting_moment);
-        bond_force = select3(holding, n * (-normal_force) + shear, bond_force);
-        add3(holding, shear_i, shear);
-        if constexpr (has_rolling) add3(holding, moment, rolling);
-        if constexpr (has_twisting) add3(holding, moment, n * twisting);
+        if (simd::all(holding)) {
+          st(normal_force, s.bond_normal_force);
+          store3(shear, s.bond_shear_force);
+          if constexpr (has_rolling) store3(rolling, s.bond_rolling_moment);
+          if constexpr (has_twisting) st(twisting, s.bond_twisting_moment);
+          bond_force = n * (-normal_force) + shear;
+          shear_i = shear_i + shear;
+          if constexpr (has_rolling) moment = moment + rolling;
+          if constexpr (has_twisting) moment = moment + n * twisting;
+        } else {
+          st(simd::select(holding, normal_force, simd::select(breaking, zero, old_normal_force)), s.bond_normal_force);
+          store3(select3(holding, shear, select3(breaking, zero3, old_shear)), s.bond_shear_force);
+          if constexpr (has_rolling)
+            store3(select3(holding, rolling, select3(breaking, zero3, old_rolling)), s.bond_rolling_moment);
+          if constexpr (has_twisting)
+            st(simd::select(holding, twisting, simd::select(breaking, zero, old_twisting)), s.bond_twisting_moment);
+          bond_force = select3(holding, n * (-normal_force) + shear, bond_force);
+          add3(holding, shear_i, shear);
+          if constexpr (has_rolling) add3(holding, moment, rolling);
+          if constexpr (has_twisting) add3(holding, moment, n * twisting);
+        }
         if (simd::any(breaking)) {
           broke = simd::bits(breaking);
           for (std::size_t l = 0; l < width; ++l) {

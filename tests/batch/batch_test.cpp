@@ -303,7 +303,10 @@ void run_equality(const char* label, std::size_t divisor) {
   Rng rng{std::mt19937_64(seed + Features * 7919 + Batch::width * 104729 + sizeof(Real))};
   std::vector<Pair> pairs(contacts);
   for (std::size_t c = 0; c < contacts; ++c) {
-    Kind kind = static_cast<Kind>(c % kinds);
+    // The first half mixes the kinds within every block, the second half runs kind by kind, so
+    // blocks of one kind (every lane touching, every bond holding) take the batch's uniform paths.
+    const std::size_t half = contacts / 2;
+    Kind kind = static_cast<Kind>(c < half ? c % kinds : (c - half) * kinds / (contacts - half));
     if (!Model::has_bond && kind != coincident && kind != reversal && kind != near_reversal && kind != touching &&
         kind != fast_spin)
       kind = (c / kinds) % 2 ? touching : unbonded_apart;  // no bonds: apart and touching only
