@@ -4,7 +4,8 @@
 // Random contacts in every state (unbonded apart, touching, bonded apart, bonded overlapping,
 // bonds that break during the history, bonds broken before it, bonds created part way, so a
 // first step late in the history; coincident centres, a normal reversed within a step, normals
-// near reversal, spins fast enough for the sine branch of the history rotation), over host-style
+// near reversal, spins fast enough for the sine branch of the history rotation; half mixed within
+// every block, half grouped by kind so that uniform blocks occur at every width), over host-style
 // histories: positions x_n advanced by velocities v_(n-1/2), velocities kicked every step, some
 // pairs turning rigidly about a random axis. Both kernels see the same kinematics every step;
 // forces, torques and every state field (thmc::for_each_field) must agree to 1e-14 relative in
