@@ -23,3 +23,6 @@ target_link_libraries(thmc_instruction_count PRIVATE thmc::thmc thmc_bench_optio
 
 add_executable(thmc_batch_instruction_count batch_instruction_count.cpp)
 target_link_libraries(thmc_batch_instruction_count PRIVATE thmc::thmc thmc_bench_options)
+
+add_executable(thmc_float_accuracy float_accuracy.cpp)
+target_link_libraries(thmc_float_accuracy PRIVATE thmc::thmc thmc_bench_options)
