@@ -97,7 +97,8 @@ double energy_drift(long steps) {
   V xi{0, 0, 0}, xj{Real(2e-4 + 2e-6), 0, 0};
   V vi{}, vj{Real(1e-2), Real(5e-3), Real(-3e-3)}, wi{Real(20), Real(-10), 0}, wj{0, Real(15), Real(30)};
   const Real nu = p.bond_poisson_ratio;
-  const Real ks = bond.normal_stiffness / (2 * (1 + nu)), kt = bond.rolling_stiffness / (1 + nu);
+  const Real ks = thmc::unchecked::bond_shear_stiffness(bond.normal_stiffness, nu);
+  const Real kt = thmc::unchecked::bond_twisting_stiffness(bond.rolling_stiffness, nu);
   const auto dt_crit = thmc::pair_critical_time_step(M::stiffness(p, s, r, r, Real(2e-6)),
                                                      {mass, inertia, r + Real(1e-6)}, {mass, inertia, r + Real(1e-6)});
   const Real dt = Real(0.2) * dt_crit;

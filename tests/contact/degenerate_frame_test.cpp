@@ -20,14 +20,14 @@ bool finite(const thmc::ContactForces<double>& f) {
   return finite(f.force_i) && finite(f.bond_force_i) && finite(f.torque_i) && finite(f.torque_j);
 }
 
+// A state is finite (and its codes in range) when the library's own check accepts it.
 bool finite(const Full::State& s) {
-  bool ok = true;
-  thmc::for_each_field(s, [&](const thmc::FieldInfo&, const auto& v) {
-    using T = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
-    if constexpr (std::is_same_v<T, V>) ok = ok && finite(v);
-    else if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(v);
-  });
-  return ok;
+  try {
+    thmc::validate_state(s);
+    return true;
+  } catch (const thmc::invalid_argument&) {
+    return false;
+  }
 }
 
 /// A contact loaded in shear and rolling along +x: overlapping grains with an intact bond.

@@ -32,6 +32,7 @@
 
 #include "config.hpp"
 #include "dem.hpp"
+#include "temp_dir.hpp"
 
 #ifndef THMC_DEM_EXE
 #error "THMC_DEM_EXE (the thmc_dem binary) must be defined by the build"
@@ -43,13 +44,7 @@ namespace fmt = dem::checkpoint_format;
 using dem::Config;
 using dem::Simulation;
 
-std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("thmc_dem_checkpoint_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
+using dem_test::temp_dir;
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -16,6 +16,7 @@
 #include "analysis.hpp"
 #include "config.hpp"
 #include "dem.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -23,14 +24,7 @@ using dem::Config;
 using dem::Simulation;
 using dem::Vec;
 
-// A fresh directory of this process (ctest runs the tests in parallel processes).
-std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("thmc_dem_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
+using dem_test::temp_dir;
 
 std::string config_error_of(const Config& c) {
   try {
