@@ -71,6 +71,18 @@ Fix *fix_neigh_history_thmc_creator(LAMMPS *lmp, int narg, char **arg) {
 
 const char *const custom_names[3] = {"thmc_temperature", "thmc_pore_pressure", "thmc_salinity"};
 
+// pair_style thmc normalisation: the keyword's values; the restart settings store the index here
+// (0 published, 1 exact, 2 geometric), fixed by the file format.
+constexpr thmc::Normalisation normalisations[3] = {thmc::Normalisation::published, thmc::Normalisation::exact,
+                                                   thmc::Normalisation::geometric};
+const char *const normalisation_names[3] = {"published", "exact", "geometric"};
+
+int normalisation_index(thmc::Normalisation n) {
+  int k = 0;
+  while (k < 2 && normalisations[k] != n) ++k;
+  return k;
+}
+
 }  // namespace
 
 PairThmc::PairThmc(LAMMPS *lmp) : Pair(lmp) {
@@ -342,7 +354,9 @@ thmc::Environment<double> PairThmc::pair_environment(int i, int j, const thmc::E
 
 thmc::HydrateProperties<double> PairThmc::hydrate(const thmc::Environment<double> &env) {
   try {
-    return thmc::hydrate_properties(env);
+    thmc::HydrateOptions<double> options{};
+    options.normalisation = normalisation;
+    return thmc::hydrate_properties(env, options);
   } catch (const std::exception &e) {
     error->one(FLERR, std::string("pair thmc: ") + e.what());
   }
@@ -501,6 +515,15 @@ void PairThmc::settings(int narg, char **arg) {
       else if (strcmp(arg[iarg + 1], "scalar") == 0) batch_kernel = false;
       else error->all(FLERR, std::string("pair_style thmc: kernel ") + arg[iarg + 1] + ": expected batch or scalar");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "normalisation") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "pair_style thmc: normalisation needs published, exact or geometric");
+      int k = 0;
+      while (k < 3 && strcmp(arg[iarg + 1], normalisation_names[k]) != 0) ++k;
+      if (k == 3)
+        error->all(FLERR, std::string("pair_style thmc: normalisation ") + arg[iarg + 1] +
+                              ": expected published, exact or geometric");
+      normalisation = normalisations[k];
+      iarg += 2;
     } else {
       error->all(FLERR, std::string("pair_style thmc: unknown keyword ") + arg[iarg]);
     }
@@ -623,11 +646,17 @@ double PairThmc::memory_usage() {
 //   int feature bits (thmc::feature), int doubles of State per contact, uint64 State layout
 //   (FNV-1a 64 of the library's field descriptors), int pair_coeff parameters per type pair,
 //   uint64 FNV-1a 64 of their names.
+// The settings follow (record format 2): int environment/atom, the three environment texts (int
+// length, chars), int update N, int normalisation (0 published, 1 exact, 2 geometric), double[8]
+// broken-bond counters. Format 1 (before the normalisation keyword) is the same without the
+// normalisation field; its writer always used published, so such a file continues with published
+// (and the log says so).
 
 namespace {
 
 constexpr char layout_tag[8] = {'T', 'H', 'M', 'C', 'P', 'A', 'I', 'R'};
-constexpr int layout_format = 1;
+constexpr int layout_format = 2;
+constexpr int layout_format_without_normalisation = 1;
 constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR * 100 + THMC_VERSION_PATCH;
 
 struct Fnv1a {
@@ -713,6 +742,8 @@ void PairThmc::write_restart_settings(FILE *fp) {
     fwrite(s.data(), 1, static_cast<size_t>(n), fp);
   }
   fwrite(&update_every, sizeof(int), 1, fp);
+  const int reading = normalisation_index(normalisation);
+  fwrite(&reading, sizeof(int), 1, fp);
   fwrite(base_broken, sizeof(double), 8, fp);
 }
 
@@ -722,8 +753,9 @@ static void check_layout(Error *error, const LayoutRecord &r, const std::string 
   if (std::memcmp(r.tag, layout_tag, sizeof layout_tag) != 0)
     error->all(FLERR, where + "no pair thmc layout record (written by an older pair thmc, or damaged): it cannot "
                               "be continued by this build");
-  if (r.format != layout_format)
-    error->all(FLERR, where + fmt::format("layout record of format {}, this build reads {}", r.format, layout_format));
+  if (r.format != layout_format && r.format != layout_format_without_normalisation)
+    error->all(FLERR, where + fmt::format("layout record of format {}, this build reads {} and {}", r.format,
+                                          layout_format_without_normalisation, layout_format));
   const std::string writer = fmt::format("thmc {}, features {}, {} doubles of contact state", version_text(r.version),
                                          feature_text(r.features), r.state_doubles);
   const std::string reader = fmt::format("thmc {}, features {}, {} doubles", version_text(library_version),
@@ -748,6 +780,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
   int length[3] = {};
   char text[3][256] = {};
   int bad_length = 0;
+  int reading = normalisation_index(thmc::Normalisation::published);  // format 1: what its writer used
   if (comm->me == 0) {
     utils::sfread(FLERR, record.tag, 1, sizeof record.tag, fp, nullptr, error);
     if (std::memcmp(record.tag, layout_tag, sizeof layout_tag) == 0) {
@@ -775,6 +808,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
     }
     if (!bad_length) {
       utils::sfread(FLERR, &update_every, sizeof(int), 1, fp, nullptr, error);
+      if (record.format >= layout_format) utils::sfread(FLERR, &reading, sizeof(int), 1, fp, nullptr, error);
       utils::sfread(FLERR, base_broken, sizeof(double), 8, fp, nullptr, error);
     }
   }
@@ -786,7 +820,18 @@ void PairThmc::read_restart_settings(FILE *fp) {
   MPI_Bcast(length, 3, MPI_INT, 0, world);
   MPI_Bcast(&text[0][0], 3 * 256, MPI_CHAR, 0, world);
   MPI_Bcast(&update_every, 1, MPI_INT, 0, world);
+  MPI_Bcast(&reading, 1, MPI_INT, 0, world);
   MPI_Bcast(base_broken, 8, MPI_DOUBLE, 0, world);
+  if (reading < 0 || reading > 2)
+    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: normalisation {} (0 published, 1 exact, "
+                                  "2 geometric)",
+                                  restart_file, reading));
+  normalisation = normalisations[reading];
+  if (record.format == layout_format_without_normalisation && comm->me == 0)
+    utils::logmesg(lmp, fmt::format("pair thmc: restart file '{}': settings of format {}, written before the "
+                                    "normalisation keyword by a pair thmc that always used published: continuing "
+                                    "with normalisation {}\n",
+                                    restart_file, record.format, normalisation_names[reading]));
   environment_per_atom = per_atom != 0;
   for (int k = 0; k < 3; ++k) environment_text[k].assign(text[k], static_cast<size_t>(length[k]));
   for (double &d : delta_broken) d = 0.0;

@@ -4,7 +4,8 @@
 // the library's per-contact State kept, byte for byte, in fix neigh/history's per-pair slots (as
 // pair gran/hooke/history keeps its shear history). All physics is in the thmc headers.
 //
-//   pair_style thmc [environment T P w | environment/atom] [update N]
+//   pair_style thmc [environment T P w | environment/atom] [update N] [kernel batch | scalar]
+//                   [normalisation published | exact | geometric]
 //   pair_coeff I J [keyword value ...]     (named material parameters, library defaults otherwise)
 //   fix ID group thmc/form [saturation S] [at N]   (bonds form: fix_thmc_form.h)
 //   compute ID group thmc/stress/atom      (per-atom bond and grain virial: compute_thmc_stress_atom.h)
@@ -124,6 +125,9 @@ class PairThmc : public Pair {
   int custom_index[3] = {-1, -1, -1};     // atom->dvector indices of T, P, w (environment/atom)
   int update_every = 0;                    // steps between environment updates of intact bonds, 0 = never
   bool batch_kernel = true;                // kernel batch | scalar (pair_style keyword)
+  // normalisation published | exact | geometric: the reading of L (eqs. 21/22) the hydrate
+  // properties take; the library's default unless given; carried by the restart settings
+  thmc::Normalisation normalisation = thmc::default_normalisation;
   double formation_reach = 0.0;            // radius multiplier the cutoff covers for formation (0: coefficients')
   double **split_vatom = nullptr;          // per-atom bond / grain virial (atom_virial_split)
   int split_vatom_rows = 0;

@@ -16,6 +16,9 @@ endif()
 
 # 1. A bonded pair under prescribed motion: LAMMPS forces and torques = the library's, to 1e-12
 #    (through the library interface of LAMMPS: the test creates the instance and loads the styles).
+#    With `normalisation published` (bonded_pair, environment_updates), `exact`, and no keyword (the
+#    library is then driven with geometric: the pair's default must be geometric); each case also
+#    checks that the library with another reading differs from the pair, so the reading is seen.
 if(THMC_LAMMPS_HAS_PLUGIN)
   add_executable(thmc_lammps_bonded_pair_test bonded_pair_test.cpp)
   target_include_directories(thmc_lammps_bonded_pair_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
@@ -33,9 +36,15 @@ if(THMC_LAMMPS_HAS_PLUGIN)
 else()
   add_executable(thmc_lammps_bonded_pair_test bonded_pair_test.cpp)
   target_link_libraries(thmc_lammps_bonded_pair_test PRIVATE thmc_lammps_styles GTest::gtest)
-  add_test(NAME thmc_lammps_bonded_pair COMMAND thmc_lammps_bonded_pair_test)
+  add_test(NAME thmc_lammps_bonded_pair COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPair.*)
   set_tests_properties(thmc_lammps_bonded_pair PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+add_test(NAME ${_t}normalisation_exact
+         COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairNormalisation.ExactEqualsTheLibraryWithExact)
+add_test(NAME ${_t}normalisation_default_geometric
+         COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairNormalisation.DefaultIsGeometric)
+set_tests_properties(${_t}normalisation_exact ${_t}normalisation_default_geometric
+                     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 target_compile_options(thmc_lammps_bonded_pair_test PRIVATE ${_thmc_lammps_warnings})
 
 add_executable(thmc_lammps_compare_tables compare_tables.cpp)
@@ -55,10 +64,12 @@ if(THMC_SANITIZE)
   list(APPEND _mpi_env ASAN_OPTIONS=detect_leaks=0)  # Open MPI's own allocations at exit
 endif()
 
-# run_sample(NAME NP [VAR VALUE ...]): the sample deck on NP ranks, output runs/NAME.txt.
+# run_sample(NAME NP [VAR VALUE ...]): the sample deck on NP ranks, output runs/NAME.txt, restart
+# file runs/${_restart} (sample.restart unless the caller sets _restart).
+set(_restart sample.restart)
 function(run_sample name np)
   set(args -in ${_deck} -log ${_runs}/${name}.log -screen none -var steps ${_steps} -var split ${_split}
-           -var out ${_runs}/${name}.txt -var csv ${_runs}/${name}.csv -var restart ${_runs}/sample.restart
+           -var out ${_runs}/${name}.txt -var csv ${_runs}/${name}.csv -var restart ${_runs}/${_restart}
            ${_lmp_args} ${ARGN})
   if(np EQUAL 1)
     add_test(NAME ${_t}run_${name} COMMAND ${_lmp} ${args})
@@ -93,6 +104,53 @@ set_tests_properties(${_t}run_second PROPERTIES FIXTURES_REQUIRED restart_file)
 math(EXPR _after "${_split} + 1")
 compare(restart_continues_run split second 0 ${_after})
 compare(restart_continues_uninterrupted full second 3e-3 ${_after})
+
+# 2a. The reading of L across a restart (update 100: every intact bond takes the hydrate properties
+#     of its environment every 100 steps, so the reading in force after the restart shows in the
+#     table). A restart written with `normalisation exact` continues with exact: the same table, to
+#     the bit, as the second run of one process (restart_keeps_normalisation). A later `pair_style
+#     thmc normalisation published` overrides the file's reading (second_exact_as_published), and that
+#     differs from exact (restart_normalisation_matters: compare_tables must report differences, or
+#     the other two comparisons would not see the reading). A format-1 file (before the keyword; its
+#     writer always used published) is crafted from the format-2 one by alter_restart format1 (record
+#     format 2 -> 1, the normalisation int after update N removed): LAMMPS says it continues with
+#     published, and does (restart_format1_continues_published: the same table as the override).
+set(_restart exact.restart)
+run_sample(split_exact 1 -var mode split -var normalisation exact -var update 100)
+run_sample(first_exact 1 -var mode first -var normalisation exact -var update 100)
+set_tests_properties(${_t}run_first_exact PROPERTIES FIXTURES_SETUP "first_exact;exact_restart_file")
+run_sample(second_exact 1 -var mode second)
+run_sample(second_exact_as_published 1 -var mode second -var restart_normalisation published)
+set_tests_properties(${_t}run_second_exact ${_t}run_second_exact_as_published PROPERTIES
+                     FIXTURES_REQUIRED exact_restart_file)
+set(_restart sample.restart)
+compare(restart_keeps_normalisation split_exact second_exact 0 ${_after})
+add_test(NAME ${_t}restart_normalisation_matters
+         COMMAND thmc_lammps_compare_tables ${_runs}/second_exact.txt ${_runs}/second_exact_as_published.txt 0
+                 ${_counts} ${_after})
+set_tests_properties(${_t}restart_normalisation_matters PROPERTIES
+                     FIXTURES_REQUIRED "second_exact;second_exact_as_published"
+                     PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
+add_test(NAME ${_t}alter_restart_format1
+         COMMAND thmc_lammps_alter_restart ${_runs}/exact.restart ${_runs}/altered_format1.restart format1)
+set_tests_properties(${_t}alter_restart_format1 PROPERTIES FIXTURES_REQUIRED exact_restart_file
+                     FIXTURES_SETUP altered_format1)
+add_test(NAME ${_t}run_second_format1
+         COMMAND ${_lmp} -in ${_deck} -log ${_runs}/second_format1.log -var mode second -var steps ${_steps}
+                 -var split ${_split} -var restart ${_runs}/altered_format1.restart
+                 -var out ${_runs}/second_format1.txt -var csv ${_runs}/second_format1.csv ${_lmp_args})
+set_tests_properties(${_t}run_second_format1 PROPERTIES FIXTURES_REQUIRED altered_format1
+                     FIXTURES_SETUP second_format1 ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "pair thmc: restart file '[^']*altered_format1.restart': settings of format 1, written before the normalisation keyword by a pair thmc that always used published: continuing with normalisation published"
+                     FAIL_REGULAR_EXPRESSION "ERROR")
+compare(restart_format1_continues_published second_exact_as_published second_format1 0 ${_after})
+
+# 2c. A reading that pair_style thmc does not know is refused, naming it and the accepted ones.
+add_test(NAME ${_t}refuses_normalisation
+         COMMAND ${_lmp} -in ${_deck} -log none -var normalisation Published -var steps 10
+                 -var out ${_runs}/refused_normalisation.txt -var csv ${_runs}/refused_normalisation.csv ${_lmp_args})
+set_tests_properties(${_t}refuses_normalisation PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair_style thmc: normalisation Published: expected published, exact or geometric")
 
 # 2b. pair_style thmc kernel scalar (pair by pair) against the default kernel batch (W pairs at a
 #     time through thmc::batch::PairBatcher): the same table to the bit (the adapter compiles without
@@ -179,7 +237,7 @@ target_link_libraries(thmc_lammps_depressurisation_check PRIVATE thmc::thmc)
 target_compile_options(thmc_lammps_depressurisation_check PRIVATE ${_thmc_lammps_warnings})
 target_compile_features(thmc_lammps_depressurisation_check PRIVATE cxx_std_17)
 set(_depress_deck ${CMAKE_CURRENT_SOURCE_DIR}/../inputs/in.depressurisation.lmp)
-set(_depress_args -var n 3 -var stress 0.5e6 -var dP 0.5e6 -var P1 4.5e6 -var max_steps 20000)
+set(_depress_args -var normalisation published -var n 3 -var stress 0.5e6 -var dP 0.5e6 -var P1 4.5e6 -var max_steps 20000)
 foreach(variant depressurisation depressurisation_update0)
   set(_extra)
   if(variant STREQUAL depressurisation_update0)
@@ -189,7 +247,7 @@ foreach(variant depressurisation depressurisation_update0)
            COMMAND ${_lmp} -in ${_depress_deck} -log ${_runs}/${variant}.log -screen none ${_depress_args} ${_extra}
                    -var out ${_runs}/${variant} ${_lmp_args})
   set_tests_properties(${_t}run_${variant} PROPERTIES ENVIRONMENT "${_mpi_env}" FIXTURES_SETUP ${variant})
-  add_test(NAME ${_t}${variant} COMMAND thmc_lammps_depressurisation_check ${_runs}/${variant}.csv 0.5e6)
+  add_test(NAME ${_t}${variant} COMMAND thmc_lammps_depressurisation_check ${_runs}/${variant}.csv 0.5e6 published)
   set_tests_properties(${_t}${variant} PROPERTIES FIXTURES_REQUIRED ${variant})
 endforeach()
 set_tests_properties(${_t}depressurisation PROPERTIES PASS_REGULAR_EXPRESSION "depressurisation check: passed")

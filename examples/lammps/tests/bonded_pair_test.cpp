@@ -8,6 +8,12 @@
 // (1, image of 2) and (2, image of 1): the adapter's state transfer between the two sides is
 // exercised, as are the wrap of positions and the ghost exchange.
 //
+// The reading of L (pair_style thmc normalisation): the library is driven with the reading the pair
+// is given (published, exact; none given: geometric, which must be the pair's default), and also with
+// a second reading, whose forces must differ from the pair's (so that the comparison sees the
+// reading: at 278 K, 10 MPa, 3 wt% published and exact give about 9 times geometric's L, and
+// published and exact differ by their rounding).
+//
 // Built with THMC_TEST_PLUGIN (the path of thmc.so), the styles come from `plugin load` into the
 // LAMMPS library, as an input script would load them; otherwise from thmc_register().
 #include <gtest/gtest.h>
@@ -156,9 +162,53 @@ double relative_error(const std::array<double, 3> &a, const V &b) {
   return s > 0 ? d / s : d;  // exact zero expected where the library gives zero
 }
 
+const char *name(thmc::Normalisation n) {
+  return n == thmc::Normalisation::published ? "published" : n == thmc::Normalisation::exact ? "exact" : "geometric";
+}
+
+// The library alone with the kinematics of `recorded` and the reading `reading` (library defaults
+// otherwise): the state after each recorded step, its forces, and the number of environment updates.
+struct LibraryRun {
+  std::vector<Model::State> states;
+  std::vector<thmc::ContactForces<double>> forces;
+  int updates = 0;
+  thmc::HydrateProperties<double> formation{};
+};
+LibraryRun run_library(int update_every, thmc::Normalisation reading) {
+  LibraryRun out;
+  const thmc::ContactParameters<double> params{};
+  const thmc::BondParameters<double> bond{};
+  thmc::HydrateOptions<double> options{};
+  options.normalisation = reading;
+  const Kinematics k0 = motion(0.0);
+  const thmc::Environment<double> env0 =
+      per_atom_environment ? mean_environment(0.0) : thmc::Environment<double>{278.0, 10.0e6, 3.0};
+  out.formation = thmc::hydrate_properties(env0, options);
+  const thmc::ContactFrame<double> f0 =
+      thmc::contact_frame(thmc::PairKinematics<double>{k0.x1, k0.x2, k0.v1, k0.v2, k0.w1, k0.w2, r1, r2});
+  EXPECT_TRUE(thmc::forms_bond(r1, r2, f0.gap, bond.radius_multiplier, bond.critical_slenderness));
+  Model::State state = Model::create_bond(Model::State{}, thmc::bond_properties(r1, r2, f0.gap, bond, out.formation),
+                                          out.formation.youngs_modulus);
+  for (const Sample &s : recorded) {
+    const Kinematics k = motion(s.step * dt);
+    if (update_every > 0 && s.step % update_every == 0 && Model::bonded(state)) {
+      state = Model::update_environment(state, thmc::hydrate_properties(mean_environment(s.step * dt), options));
+      ++out.updates;
+    }
+    const thmc::PairKinematics<double> kin{k.x1, k.x2, k.v1, k.v2, k.w1, k.w2, r1, r2};
+    const Model::StepResult r = Model::step(params, state, kin, dt, s.step);
+    state = r.state;
+    out.states.push_back(state);
+    out.forces.push_back(r.forces);
+  }
+  return out;
+}
+
 // Runs the pair in LAMMPS (pair_style arguments `style`), then drives the library alone with the
-// same kinematics and checks every step; update_every > 0: the bond follows the environment.
-void run_and_compare(const std::string &style, int update_every) {
+// same kinematics and the reading `reading` and checks every step; update_every > 0: the bond
+// follows the environment. The library with the reading `other` must differ from the pair.
+void run_and_compare(const std::string &style, int update_every, thmc::Normalisation reading,
+                     thmc::Normalisation other) {
   recorded.clear();
   const char *args[] = {"thmc_bonded_pair", "-log", "none", "-screen", "none", "-nocite"};
   auto *lmp = new LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
@@ -187,37 +237,28 @@ void run_and_compare(const std::string &style, int update_every) {
   lmp->input->one("run " + std::to_string(steps));
   delete lmp;
 
-  // The library alone, same kinematics, same parameters (library defaults).
-  const thmc::ContactParameters<double> params{};
-  const thmc::BondParameters<double> bond{};
-  const thmc::Environment<double> env0 =
-      per_atom_environment ? mean_environment(0.0) : thmc::Environment<double>{278.0, 10.0e6, 3.0};
-  const auto hydrate = thmc::hydrate_properties(env0);
-  const thmc::ContactFrame<double> f0 =
-      thmc::contact_frame(thmc::PairKinematics<double>{k0.x1, k0.x2, k0.v1, k0.v2, k0.w1, k0.w2, r1, r2});
-  ASSERT_TRUE(thmc::forms_bond(r1, r2, f0.gap, bond.radius_multiplier, bond.critical_slenderness));
-  Model::State state =
-      Model::create_bond(Model::State{}, thmc::bond_properties(r1, r2, f0.gap, bond, hydrate), hydrate.youngs_modulus);
-
+  // The library alone, same kinematics, same parameters (library defaults), the pair's reading.
   ASSERT_EQ(recorded.size(), static_cast<size_t>(steps));
-  double worst = 0.0;
-  int intact_steps = 0, broken_steps = 0, overlap_steps = 0, listed_from_2 = 0, intact_from_2 = 0, updates = 0;
-  for (const Sample &s : recorded) {
+  const LibraryRun lib = run_library(update_every, reading);
+  const LibraryRun alt = run_library(update_every, other);
+  double worst = 0.0, worst_other = 0.0;
+  int intact_steps = 0, broken_steps = 0, overlap_steps = 0, listed_from_2 = 0, intact_from_2 = 0;
+  const int updates = lib.updates;
+  Model::State state{};
+  for (std::size_t n = 0; n < recorded.size(); ++n) {
+    const Sample &s = recorded[n];
     const Kinematics k = motion(s.step * dt);
-    if (update_every > 0 && s.step % update_every == 0 && Model::bonded(state)) {
-      state = Model::update_environment(state, thmc::hydrate_properties(mean_environment(s.step * dt)));
-      ++updates;
-    }
     const thmc::PairKinematics<double> kin{k.x1, k.x2, k.v1, k.v2, k.w1, k.w2, r1, r2};
-    const Model::StepResult r = Model::step(params, state, kin, dt, s.step);
-    state = r.state;
+    const thmc::ContactForces<double> &forces = lib.forces[n];
+    state = lib.states[n];
+    worst_other = std::fmax(worst_other, relative_error(s.f1, alt.forces[n].force_i));
     intact_steps += Model::bonded(state) ? 1 : 0;
     broken_steps += state.bond_status == thmc::BondStatus::broken ? 1 : 0;
     overlap_steps += thmc::contact_frame(kin).gap < 0 ? 1 : 0;
     listed_from_2 += s.listed_from == 2 ? 1 : 0;
     intact_from_2 += s.listed_from == 2 && Model::bonded(state) ? 1 : 0;
-    const double e[4] = {relative_error(s.f1, r.forces.force_i), relative_error(s.f2, -r.forces.force_i),
-                         relative_error(s.t1, r.forces.torque_i), relative_error(s.t2, r.forces.torque_j)};
+    const double e[4] = {relative_error(s.f1, forces.force_i), relative_error(s.f2, -forces.force_i),
+                         relative_error(s.t1, forces.torque_i), relative_error(s.t2, forces.torque_j)};
     for (double x : e) {
       worst = std::fmax(worst, x);
       EXPECT_LE(x, 1e-12) << "step " << s.step << " intact " << Model::bonded(state);
@@ -234,6 +275,14 @@ void run_and_compare(const std::string &style, int update_every) {
   if (update_every > 0) {
     EXPECT_GE(updates, 3);
   }
+  // The library with the other reading is told apart from the pair (far beyond the 1e-12 above).
+  EXPECT_GT(worst_other, 1e-6) << "the pair's forces do not tell " << name(reading) << " from " << name(other);
+  std::printf("bonded pair (%s): library with normalisation %s: at formation E_b %.6g Pa, sigma_c %.6g Pa, "
+              "sigma_t %.6g Pa, L %.6g; with %s (must differ): sigma_c %.6g Pa, largest relative force "
+              "difference %.3g\n",
+              style.c_str(), name(reading), lib.formation.youngs_modulus, lib.formation.compressive_strength,
+              lib.formation.tensile_strength, lib.formation.stability_distance, name(other),
+              alt.formation.compressive_strength, worst_other);
   std::printf("bonded pair (%s): %d intact steps (%d listed from atom 2, %d environment updates), %d after "
               "breakage (failure side %d, term %d; %d overlapping), %d of %d steps listed from atom 2; worst "
               "relative difference %.3g\n",
@@ -244,14 +293,30 @@ void run_and_compare(const std::string &style, int update_every) {
 
 TEST(LammpsBondedPair, ForcesAndTorquesEqualTheLibrary) {
   per_atom_environment = false;
-  run_and_compare("environment 278.0 10.0e6 3.0", 0);
+  run_and_compare("environment 278.0 10.0e6 3.0 normalisation published", 0, thmc::Normalisation::published,
+                  thmc::Normalisation::exact);
 }
 
 // Per-atom T, P, w (the bond sees the mean of its grains), salinity rising in time, the bond's
 // properties following it every 25 steps (thmc::ContactModel::update_environment).
 TEST(LammpsBondedPair, PerAtomEnvironmentFollowedByTheBond) {
   per_atom_environment = true;
-  run_and_compare("environment/atom update 25", 25);
+  run_and_compare("environment/atom update 25 normalisation published", 25, thmc::Normalisation::published,
+                  thmc::Normalisation::geometric);
+}
+
+// `normalisation exact`: the library with exact (eq. 21), told apart from published.
+TEST(LammpsBondedPairNormalisation, ExactEqualsTheLibraryWithExact) {
+  per_atom_environment = false;
+  run_and_compare("environment 278.0 10.0e6 3.0 normalisation exact", 0, thmc::Normalisation::exact,
+                  thmc::Normalisation::published);
+}
+
+// No normalisation keyword: the pair takes geometric (stated here, not taken from the library's
+// default), told apart from published, the reading of the pair before the keyword.
+TEST(LammpsBondedPairNormalisation, DefaultIsGeometric) {
+  per_atom_environment = false;
+  run_and_compare("environment 278.0 10.0e6 3.0", 0, thmc::Normalisation::geometric, thmc::Normalisation::published);
 }
 
 }  // namespace

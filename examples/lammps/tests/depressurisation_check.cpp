@@ -1,8 +1,9 @@
-// depressurisation_check TABLE MARGIN_PA
+// depressurisation_check TABLE MARGIN_PA NORMALISATION
 // Reads the table of inputs/in.depressurisation.lmp (CSV with a header: one row per increment at
 // equilibrium) and checks it against the library's stability distance L(T, P, w) of each row
-// (thmc::hydrate_properties with its default options, as pair thmc evaluates it; T and w from the
-// table's columns). P_L0 is the largest P with L = 0 (bisection above P_eq, thmc::PaperCurve):
+// (thmc::hydrate_properties with the reading NORMALISATION, published | exact | geometric, the one the
+// deck gave pair thmc, other options the library's defaults, as pair thmc evaluates it; T and w from
+// the table's columns). P_L0 is the largest P with L = 0 (bisection above P_eq, thmc::PaperCurve):
 //   1. no bond has broken on any row whose pore pressure is at least P_L0 + MARGIN_PA;
 //   2. bonds are still intact on the last row with L > 0 (so that check 3 tests something);
 //   3. on every row with L = 0 no bond is intact, breakage = 1, and every bond intact on the last
@@ -73,8 +74,18 @@ Table read_table(const char *path) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: depressurisation_check TABLE MARGIN_PA\n");
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: depressurisation_check TABLE MARGIN_PA published|exact|geometric\n");
+    return 2;
+  }
+  thmc::HydrateOptions<double> options{};
+  const std::string reading = argv[3];
+  if (reading == "published") options.normalisation = thmc::Normalisation::published;
+  else if (reading == "exact") options.normalisation = thmc::Normalisation::exact;
+  else if (reading == "geometric") options.normalisation = thmc::Normalisation::geometric;
+  else {
+    std::fprintf(stderr, "depressurisation_check: normalisation %s: expected published, exact or geometric\n",
+                 argv[3]);
     return 2;
   }
   const Table t = read_table(argv[1]);
@@ -84,7 +95,7 @@ int main(int argc, char **argv) {
     return 2;
   }
   const double T = t.at(0, "temperature"), w = t.at(0, "salinity");
-  const auto L = [&](double P) { return thmc::hydrate_properties(thmc::Environment<double>{T, P, w}).stability_distance; };
+  const auto L = [&](double P) { return thmc::hydrate_properties(thmc::Environment<double>{T, P, w}, options).stability_distance; };
   const double p_eq = thmc::PaperCurve::pressure(T, w);
   double lo = p_eq, hi = t.at(0, "pore_pressure");
   if (!(L(hi) > 0.0)) {
