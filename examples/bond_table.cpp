@@ -29,8 +29,8 @@ int main() {
     std::printf("\n");
   }
 
-  std::printf("Bond between two r = %.2g mm grains at contact (g = 0), lambda = %.2g, published L:\n", r * 1e3,
-              bond.radius_multiplier);
+  std::printf("Bond between two r = %.2g mm grains at contact (g = 0), lambda = %.2g, geometric L (the default):\n",
+              r * 1e3, bond.radius_multiplier);
   std::printf("%6s %11s %10s %10s %12s %12s %9s %9s\n", "w wt%", "V_MH mm^3", "K_nb N/m", "K_sb N/m",
               "K_rb N m/rad", "K_tb N m/rad", "R_nt N", "R_nc N");
   for (const double w : {0.0, 3.0, 6.0, 10.0}) {

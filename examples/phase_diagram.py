@@ -6,7 +6,7 @@ distance L (eqs. 21/22), the paper's equilibrium curve (eqs. 15/18), the Zone I/
 the pure-water anchors of docs/physics.md section 10: the Moridis (2003) curve and the experimental
 points. Every value comes from thmc (the C++ library); this script only draws.
 
-    .venv/bin/python examples/phase_diagram.py [output.png] [--normalisation published|geometric]
+    .venv/bin/python examples/phase_diagram.py [output.png] [--normalisation geometric|published|exact]
 
 The PNG goes to the path given, by default build/phase_diagram.png under the repository root.
 """
@@ -73,7 +73,7 @@ def main():
     root = pathlib.Path(__file__).resolve().parents[1]
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("output", nargs="?", default=str(root / "build" / "phase_diagram.png"))
-    parser.add_argument("--normalisation", default="published", choices=["published", "exact", "geometric"])
+    parser.add_argument("--normalisation", default="geometric", choices=["published", "exact", "geometric"])
     args = parser.parse_args()
 
     fig, axes = plt.subplots(2, 2, figsize=(11, 9), sharex=True, sharey=True, constrained_layout=True)

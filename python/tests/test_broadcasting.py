@@ -8,6 +8,8 @@ import pytest
 import thmc
 from thmc import _core
 
+GEOMETRIC = int(thmc.Normalisation.geometric)  # the default reading, as the internal loop takes it
+
 
 def test_scalars_in_scalars_out():
     assert type(thmc.equilibrium_pressure(278.0, 3.0)) is float
@@ -34,7 +36,7 @@ def test_shape_3x1_with_4_gives_3x4():
     assert L.shape == (3, 4) and L.dtype == np.float64
     for i in range(3):
         for j in range(4):
-            assert L[i, j] == _core._scalar.stability_distance(T[i, 0], P[j], 3.0, 0)
+            assert L[i, j] == _core._scalar.stability_distance(T[i, 0], P[j], 3.0, GEOMETRIC)
     k = thmc.bond_stiffness(3e8, 0.3, np.array([[1e-4], [2e-4], [3e-4]]), 1e-4, np.array([0, 1, 2, 3]) * 1e-6, 0.9)
     assert all(v.shape == (3, 4) for v in k)
     h = thmc.hydrate_properties(T, P, 3.0)
@@ -80,7 +82,7 @@ def test_empty_arrays_and_large_arrays():
     assert thmc.bond_stiffness(3e8, 0.3, np.empty(0), 1e-4, 0.0, 0.9).kn.shape == (0,)
     T = np.linspace(250.0, 300.0, 20000)  # above the GIL-release threshold
     L = thmc.stability_distance(T, 10e6, 3.0)
-    assert L[123] == _core._scalar.stability_distance(T[123], 10e6, 3.0, 0)
+    assert L[123] == _core._scalar.stability_distance(T[123], 10e6, 3.0, GEOMETRIC)
     T[17777] = np.nan
     with pytest.raises(thmc.InvalidArgument) as err:
         thmc.stability_distance(T, 10e6, 3.0)

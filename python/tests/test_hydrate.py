@@ -76,15 +76,16 @@ def test_experimental_points_paper_within_13_percent_moridis_within_6_percent():
 # ---- docs/physics.md section 7: the reference table at 278 K, 10 MPa, alpha_s = 30 ------------------
 
 def test_strength_table_published_normalisation():
-    L = thmc.stability_distance(278.0, 10e6, W)
+    P = "published"
+    L = thmc.stability_distance(278.0, 10e6, W, P)
     assert_quoted(L, [0.23223, 0.20255, 0.16153, 0.08919], 5)
     assert_quoted(thmc.peak_deviator_stress(L) / MPa, [16.112, 14.053, 11.207, 6.188], 3)
     assert_quoted(thmc.secant_modulus(L) / MPa, [356.9, 330.5, 294.1, 229.8], 1)
-    assert_quoted(thmc.compressive_strength(278.0, 10e6, W) / MPa, [483.4, 421.6, 336.2, 185.6], 1)
-    sol = thmc.solve_tensile_strength(278.0, 10e6, W)
+    assert_quoted(thmc.compressive_strength(278.0, 10e6, W, normalisation=P) / MPa, [483.4, 421.6, 336.2, 185.6], 1)
+    sol = thmc.solve_tensile_strength(278.0, 10e6, W, normalisation=P)
     assert_quoted(sol.failure_stress / MPa, [4.2745, 4.7669, 5.5414, 7.2224], 4)
     assert_quoted(sol.tensile_strength / MPa, [5.725, 5.233, 4.459, 2.778], 3)
-    assert_quoted(thmc.tensile_strength(278.0, 10e6, W) / MPa, [5.725, 5.233, 4.459, 2.778], 3)
+    assert_quoted(thmc.tensile_strength(278.0, 10e6, W, normalisation=P) / MPa, [5.725, 5.233, 4.459, 2.778], 3)
 
 
 def test_strength_table_geometric_normalisation():
@@ -96,8 +97,22 @@ def test_strength_table_geometric_normalisation():
                   [5.416, 4.929, 4.179, 2.611], 3)
 
 
+def test_geometric_is_the_default_reading_of_every_entry_point():
+    geo = {"normalisation": "geometric"}
+    assert np.array_equal(thmc.stability_distance(278.0, 10e6, W), thmc.stability_distance(278.0, 10e6, W, **geo))
+    assert np.array_equal(thmc.stability(278.0, 10e6, W).distance, thmc.stability_distance(278.0, 10e6, W, **geo))
+    for f in (thmc.compressive_strength, thmc.tensile_strength):
+        assert np.array_equal(f(278.0, 10e6, W), f(278.0, 10e6, W, **geo))
+    assert np.array_equal(thmc.solve_tensile_strength(278.0, 10e6, W).tensile_strength,
+                          thmc.tensile_strength(278.0, 10e6, W, **geo))
+    assert np.array_equal(thmc.hydrate_properties(278.0, 10e6, W).compressive_strength,
+                          thmc.compressive_strength(278.0, 10e6, W, **geo))
+    # and it is the geometric table of docs/physics.md 7, not the published one
+    assert_quoted(thmc.stability_distance(278.0, 10e6, W), [0.024878, 0.021759, 0.017461, 0.009895], 6)
+
+
 def test_hydrate_properties_reproduce_the_table():
-    h = thmc.hydrate_properties(278.0, 10e6, W)
+    h = thmc.hydrate_properties(278.0, 10e6, W, normalisation="published")
     assert_quoted(h.youngs_modulus / MPa, [356.9, 330.5, 294.1, 229.8], 1)
     assert_quoted(h.compressive_strength / MPa, [483.4, 421.6, 336.2, 185.6], 1)
     assert_quoted(h.tensile_strength / MPa, [5.725, 5.233, 4.459, 2.778], 3)

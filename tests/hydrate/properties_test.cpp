@@ -36,11 +36,12 @@ TEST(HydrateProperties, MatchPhysicsTableAt278K10MPa) {
   const double E[] = {356.9, 330.5, 294.1, 229.8}, sc[] = {483.4, 421.6, 336.2, 185.6},
                st[] = {5.725, 5.233, 4.459, 2.778};
   const double sc_geo[] = {51.8, 45.3, 36.3, 20.6}, st_geo[] = {5.416, 4.929, 4.179, 2.611};
-  HydrateOptions<double> geometric{};
-  geometric.normalisation = Normalisation::geometric;
+  HydrateOptions<double> geometric{}, published{};
+  published.normalisation = Normalisation::published;
+  EXPECT_EQ(geometric.normalisation, Normalisation::geometric);  // the default reading
   for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE(w[i]);
-    const auto p = thmc::hydrate_properties(Environment<double>{278.0, 10 * MPa, w[i]});
+    const auto p = thmc::hydrate_properties(Environment<double>{278.0, 10 * MPa, w[i]}, published);
     EXPECT_NEAR(p.youngs_modulus / MPa, E[i], 5e-2);
     EXPECT_NEAR(p.compressive_strength / MPa, sc[i], 5e-2);
     EXPECT_NEAR(p.tensile_strength / MPa, st[i], 5e-4);

@@ -36,7 +36,13 @@ TEST(Stability, PublishedAndGeometricMatchPhysicsTable) {
     EXPECT_NEAR(p.distance, published[i], 5e-6) << "w = " << w[i];
     EXPECT_EQ(p.zone, Zone::I);
     EXPECT_NEAR(thmc::stability_distance(278.0, 10e6, w[i], Normalisation::geometric), geometric[i], 5e-7);
-    EXPECT_EQ(thmc::stability_distance(278.0, 10e6, w[i]), p.distance);  // published is the default
+    // geometric is the default reading, of every entry point
+    EXPECT_EQ(thmc::stability_distance(278.0, 10e6, w[i]),
+              thmc::stability_distance(278.0, 10e6, w[i], Normalisation::geometric));
+    EXPECT_EQ(thmc::stability(278.0, 10e6, w[i]).distance,
+              thmc::stability_distance(278.0, 10e6, w[i], Normalisation::geometric));
+    EXPECT_EQ(thmc::unchecked::stability_distance(278.0, 10e6, w[i]),
+              thmc::stability_distance(278.0, 10e6, w[i], Normalisation::geometric));
   }
 }
 

@@ -35,11 +35,12 @@ TEST(Strength, PublishedRowsMatchPhysicsTable) {
     const double L = thmc::stability_distance(278.0, 10 * MPa, r.w, Normalisation::published);
     EXPECT_NEAR(thmc::peak_deviator_stress(L) / MPa, r.q_max, 5e-4);
     EXPECT_NEAR(thmc::secant_modulus(L) / MPa, r.E50, 5e-2);
-    EXPECT_NEAR(thmc::compressive_strength(278.0, 10 * MPa, r.w, 30.0) / MPa, r.sigma_c, 5e-2);
-    const auto t = thmc::solve_tensile_strength(278.0, 10 * MPa, r.w, 30.0);
+    EXPECT_NEAR(thmc::compressive_strength(278.0, 10 * MPa, r.w, 30.0, Normalisation::published) / MPa, r.sigma_c,
+                5e-2);
+    const auto t = thmc::solve_tensile_strength(278.0, 10 * MPa, r.w, 30.0, Normalisation::published);
     EXPECT_NEAR(t.failure_stress / MPa, r.s, 5e-5);
     EXPECT_NEAR(t.tensile_strength / MPa, r.sigma_t, 5e-4);
-    EXPECT_EQ(thmc::tensile_strength(278.0, 10 * MPa, r.w, 30.0), t.tensile_strength);
+    EXPECT_EQ(thmc::tensile_strength(278.0, 10 * MPa, r.w, 30.0, Normalisation::published), t.tensile_strength);
     EXPECT_EQ(t.zone, Zone::I);
   }
 }
@@ -50,6 +51,13 @@ TEST(Strength, GeometricRowsMatchPhysicsTable) {
     EXPECT_NEAR(thmc::compressive_strength(278.0, 10 * MPa, w[i], 30.0, Normalisation::geometric) / MPa, sigma_c[i],
                 5e-2);
     EXPECT_NEAR(thmc::tensile_strength(278.0, 10 * MPa, w[i], 30.0, Normalisation::geometric) / MPa, sigma_t[i], 5e-4);
+    // geometric is the default reading
+    EXPECT_EQ(thmc::compressive_strength(278.0, 10 * MPa, w[i], 30.0),
+              thmc::compressive_strength(278.0, 10 * MPa, w[i], 30.0, Normalisation::geometric));
+    EXPECT_EQ(thmc::tensile_strength(278.0, 10 * MPa, w[i], 30.0),
+              thmc::tensile_strength(278.0, 10 * MPa, w[i], 30.0, Normalisation::geometric));
+    EXPECT_EQ(thmc::solve_tensile_strength(278.0, 10 * MPa, w[i], 30.0).tensile_strength,
+              thmc::tensile_strength(278.0, 10 * MPa, w[i], 30.0, Normalisation::geometric));
   }
 }
 
@@ -179,7 +187,7 @@ TEST(TensileStrength, HandlesZoneChangesAndJumps) {
   const auto e = thmc::solve_tensile_strength(270.0, 3e6, 10.0, 30.0, Normalisation::published);
   EXPECT_NEAR(e.failure_stress / Peq10, 1.0, 1e-14);
   EXPECT_NEAR(e.tensile_strength, 3e6 - Peq10, 1e-6);
-  EXPECT_GT(thmc::stability_distance(270.0, Peq10 * (1 + 1e-12), 10.0), 3e-4);
+  EXPECT_GT(thmc::stability_distance(270.0, Peq10 * (1 + 1e-12), 10.0, Normalisation::published), 3e-4);
 }
 
 TEST(TensileStrength, OutsideTheFieldIsZero) {
@@ -215,14 +223,15 @@ TEST(TensileStrength, ExtremeInputsAreFinite) {
 }
 
 TEST(Strength, AllRealTypesAgree) {
-  const double d = thmc::tensile_strength(278.0, 10e6, 3.0, 30.0);
-  EXPECT_NEAR(thmc::tensile_strength(278.0f, 10e6f, 3.0f, 30.0f) / d, 1.0, 1e-5);
-  EXPECT_NEAR(static_cast<double>(thmc::tensile_strength(278.0L, 10e6L, 3.0L, 30.0L)) / d, 1.0, 1e-14);
+  const auto published = Normalisation::published;
+  const double d = thmc::tensile_strength(278.0, 10e6, 3.0, 30.0, published);
+  EXPECT_NEAR(thmc::tensile_strength(278.0f, 10e6f, 3.0f, 30.0f, published) / d, 1.0, 1e-5);
+  EXPECT_NEAR(static_cast<double>(thmc::tensile_strength(278.0L, 10e6L, 3.0L, 30.0L, published)) / d, 1.0, 1e-14);
   for (TensileSolver solver : {TensileSolver::newton, TensileSolver::bisection, TensileSolver::brent}) {
     EXPECT_NEAR(thmc::solve_tensile_strength(278.0f, 10e6f, 3.0f, 30.0f, Normalisation::published, solver)
                         .tensile_strength / d, 1.0, 1e-5);
   }
-  EXPECT_NEAR(thmc::compressive_strength(278.0f, 10e6f, 3.0f, 30.0f) / 421.5936e6f, 1.0f, 1e-5f);
+  EXPECT_NEAR(thmc::compressive_strength(278.0f, 10e6f, 3.0f, 30.0f, published) / 421.5936e6f, 1.0f, 1e-5f);
 }
 
 TEST(Strength, InvalidInputsThrowNamingTheParameter) {

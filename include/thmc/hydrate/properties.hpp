@@ -25,7 +25,7 @@ struct Environment {
 /// Model choices for the hydrate properties.
 template <class Real>
 struct HydrateOptions {
-  Normalisation normalisation = Normalisation::published;    ///< reading of eqs. 21/22
+  Normalisation normalisation = default_normalisation;    ///< reading of eqs. 21/22
   SizeEffect<Real> size_effect{};                            ///< alpha_s: constant 30 by default
   TensileSolver tensile_solver = TensileSolver::closed_form;  ///< how eq. 23 is solved
 };

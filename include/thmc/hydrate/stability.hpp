@@ -26,6 +26,12 @@ namespace thmc {
 enum class Zone { I, II, III };
 enum class Normalisation { published, exact, geometric };
 
+/// The reading of L that every default argument and option takes: geometric. It is the only reading
+/// continuous across the Zone I/II boundary, and the one that reproduces the paper's DEM yields at 0-3 wt%
+/// with alpha_s = 30 (examples/dem/REPORT.md, "Paper scale"; docs/physics.md 6). "published" (eq. 22 as
+/// printed, the paper's reference values) is ~9.3x larger on L and needs alpha_s ~ 3 for the same yields.
+inline constexpr Normalisation default_normalisation = Normalisation::geometric;
+
 /// Stability distance and its zone.
 template <class Real>
 struct Stability {
@@ -89,7 +95,7 @@ THMC_HD inline DistanceLine<Real> distance_line(Real temperature, Real salinity,
 /// Stability distance L [-] and zone (eqs. 21/22).
 template <class Real>
 THMC_HD inline Stability<Real> stability(Real temperature, Real pressure, Real salinity,
-                                        Normalisation normalisation = Normalisation::published) noexcept {
+                                        Normalisation normalisation = default_normalisation) noexcept {
   const Zone zone = unchecked::stability_zone(temperature, pressure, salinity);
   if (zone == Zone::III) return {Real(0), Zone::III};
   const DistanceLine<Real> line = unchecked::distance_line(temperature, salinity, zone, normalisation);
@@ -100,7 +106,7 @@ THMC_HD inline Stability<Real> stability(Real temperature, Real pressure, Real s
 /// Stability distance L [-] only (eqs. 21/22).
 template <class Real>
 THMC_HD inline Real stability_distance(Real temperature, Real pressure, Real salinity,
-                                       Normalisation normalisation = Normalisation::published) noexcept {
+                                       Normalisation normalisation = default_normalisation) noexcept {
   return unchecked::stability(temperature, pressure, salinity, normalisation).distance;
 }
 
@@ -131,7 +137,7 @@ Zone stability_zone(Real temperature, Real pressure, Real salinity) {
 /// Stability distance L [-] and zone (eqs. 21/22). Checked.
 template <class Real>
 Stability<Real> stability(Real temperature, Real pressure, Real salinity,
-                          Normalisation normalisation = Normalisation::published) {
+                          Normalisation normalisation = default_normalisation) {
   detail::require_state(temperature, pressure, salinity);
   detail::require_normalisation(normalisation);
   const Stability<Real> s = unchecked::stability(temperature, pressure, salinity, normalisation);
@@ -142,7 +148,7 @@ Stability<Real> stability(Real temperature, Real pressure, Real salinity,
 /// Stability distance L [-] (eqs. 21/22). Checked.
 template <class Real>
 Real stability_distance(Real temperature, Real pressure, Real salinity,
-                        Normalisation normalisation = Normalisation::published) {
+                        Normalisation normalisation = default_normalisation) {
   return stability(temperature, pressure, salinity, normalisation).distance;
 }
 

@@ -103,7 +103,7 @@ THMC_HD inline Real secant_modulus(Real stability_distance) noexcept {
 /// Bond compressive strength sigma_c = alpha_s q_max(L(T, P, w)) [Pa] (eq. 23, first line).
 template <class Real>
 THMC_HD inline Real compressive_strength(Real temperature, Real pressure, Real salinity, Real alpha_s,
-                                         Normalisation normalisation = Normalisation::published) noexcept {
+                                         Normalisation normalisation = default_normalisation) noexcept {
   const Real L = unchecked::stability_distance(temperature, pressure, salinity, normalisation);
   return alpha_s * unchecked::peak_deviator_stress(L);
 }
@@ -208,7 +208,7 @@ THMC_HD inline TensileSolution<Real> solve_tensile_strength(Real temperature, Re
 /// Bond tensile strength sigma_t = P - s [Pa] (eq. 23, second line), closed form.
 template <class Real>
 THMC_HD inline Real tensile_strength(Real temperature, Real pressure, Real salinity, Real alpha_s,
-                                     Normalisation normalisation = Normalisation::published) noexcept {
+                                     Normalisation normalisation = default_normalisation) noexcept {
   return detail::tensile_closed_form(temperature, pressure, salinity, alpha_s, normalisation).tensile_strength;
 }
 
@@ -254,7 +254,7 @@ Real secant_modulus(Real stability_distance) {
 /// sigma_c [Pa] (eq. 23). Checked.
 template <class Real>
 Real compressive_strength(Real temperature, Real pressure, Real salinity, Real alpha_s,
-                          Normalisation normalisation = Normalisation::published) {
+                          Normalisation normalisation = default_normalisation) {
   detail::require_strength_inputs(temperature, pressure, salinity, alpha_s, normalisation);
   return detail::finite_result("compressive_strength", unchecked::compressive_strength(temperature, pressure, salinity,
                                                                                   alpha_s, normalisation));
@@ -263,7 +263,7 @@ Real compressive_strength(Real temperature, Real pressure, Real salinity, Real a
 /// sigma_t, s and the solver's work (eq. 23). Checked.
 template <class Real>
 TensileSolution<Real> solve_tensile_strength(Real temperature, Real pressure, Real salinity, Real alpha_s,
-                                             Normalisation normalisation = Normalisation::published,
+                                             Normalisation normalisation = default_normalisation,
                                              TensileSolver solver = TensileSolver::closed_form) {
   detail::require_strength_inputs(temperature, pressure, salinity, alpha_s, normalisation);
   detail::require_tensile_solver(solver);
@@ -277,7 +277,7 @@ TensileSolution<Real> solve_tensile_strength(Real temperature, Real pressure, Re
 /// sigma_t [Pa] (eq. 23), closed form. Checked.
 template <class Real>
 Real tensile_strength(Real temperature, Real pressure, Real salinity, Real alpha_s,
-                      Normalisation normalisation = Normalisation::published) {
+                      Normalisation normalisation = default_normalisation) {
   detail::require_strength_inputs(temperature, pressure, salinity, alpha_s, normalisation);
   return detail::finite_result("tensile_strength",
                                unchecked::tensile_strength(temperature, pressure, salinity, alpha_s, normalisation));

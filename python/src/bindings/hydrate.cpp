@@ -20,6 +20,13 @@ SizeEffect parse_size_effect(py::handle obj) {
   return thmc::constant_size_effect(real_scalar(obj, "size_effect"));
 }
 
+/// The name of the library's default reading of L (thmc::default_normalisation), for the Python defaults.
+const char* default_normalisation_name() {
+  for (const auto& member : EnumInfo<thmc::Normalisation>::members())
+    if (member.second == thmc::default_normalisation) return member.first;
+  return "geometric";
+}
+
 const char* const kStateArgs = "T: temperature [K]; P: pore pressure [Pa]; w: salinity [wt% NaCl], 0 to 26.4.";
 
 std::string doc(const std::string& head, const std::string& tail = "") {
@@ -135,10 +142,10 @@ void init_hydrate(py::module_& m) {
         return make_result("Stability", finish(distance, b.scalar()), finish_enum<thmc::Zone>(zone, b.scalar()));
       },
       doc("Stability distance L [-] and zone (eqs. 21/22) as thmc.Stability(distance, zone).",
-          std::string(kStateArgs) + " normalisation: 'published' (eq. 22 as printed, default), 'exact' or "
-                                    "'geometric' (docs/physics.md 6).")
+          std::string(kStateArgs) + " normalisation: 'geometric' (true distance, default), 'published' (eq. 22 as "
+                                    "printed) or 'exact' (eq. 21 unrounded); docs/physics.md 6.")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = "published");
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = default_normalisation_name());
   m.def(
       "stability_distance",
       [](py::object T, py::object P, py::object w, py::object normalisation) {
@@ -149,10 +156,10 @@ void init_hydrate(py::module_& m) {
       },
       doc("Stability distance L(T, P, w) [-] (eqs. 21/22): distance of the state point from the equilibrium "
           "curve in (T0/T, ln(P/P0)); 0 outside the stability field.",
-          std::string(kStateArgs) + " P in Pa. normalisation: 'published' (eq. 22 as printed, default) or "
-                                    "'geometric' (true distance), or 'exact' (eq. 21 unrounded); docs/physics.md 6.")
+          std::string(kStateArgs) + " P in Pa. normalisation: 'geometric' (true distance, default), 'published' "
+                                    "(eq. 22 as printed) or 'exact' (eq. 21 unrounded); docs/physics.md 6.")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = "published");
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = default_normalisation_name());
 
   // ---- strength and modulus (eqs. 16, 17, 23) ----
   m.def(
@@ -185,7 +192,7 @@ void init_hydrate(py::module_& m) {
           std::string(kStateArgs) + " alpha_s: size-effect factor [-] (paper: 30). normalisation: see "
                                     "stability_distance.")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = "published");
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name());
   m.def(
       "tensile_strength",
       [](py::object T, py::object P, py::object w, py::object alpha_s, py::object normalisation) {
@@ -198,7 +205,7 @@ void init_hydrate(py::module_& m) {
           "P - s = alpha_s * 69.38 MPa * L(T, s, w); closed form (Wright omega).",
           std::string(kStateArgs) + " alpha_s: size-effect factor [-] (paper: 30).")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = "published");
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name());
   m.def(
       "solve_tensile_strength",
       [](py::object T, py::object P, py::object w, py::object alpha_s, py::object normalisation, py::object solver) {
@@ -233,7 +240,7 @@ void init_hydrate(py::module_& m) {
           std::string(kStateArgs) + " alpha_s [-]; solver: 'closed_form' (default), 'newton', 'bisection' or "
                                     "'brent'.")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = "published",
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name(),
       py::arg("solver") = "closed_form");
   m.def(
       "wright_omega",
@@ -382,7 +389,7 @@ void init_hydrate(py::module_& m) {
               "or None (constant 30). tensile_solver: see solve_tensile_strength. bond_volume [m^3]: needed (> 0) "
               "for a Weibull size effect only.")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = "published",
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = default_normalisation_name(),
       py::arg("size_effect") = py::none(), py::arg("tensile_solver") = "closed_form", py::arg("bond_volume") = 0.0);
 }
 

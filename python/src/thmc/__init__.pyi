@@ -182,10 +182,10 @@ def zone_boundary_pressure(T: _Array, w: _Array) -> _Float:
     """Pressure [Pa] on the Zone I / II boundary at T [K]."""
 def stability_zone(T: _Array, P: _Array, w: _Array) -> _ZoneOut:
     """Zone of (T [K], P [Pa], w [wt%]) (eqs. 21/22)."""
-def stability(T: _Array, P: _Array, w: _Array, normalisation: _Normalisation = "published") -> Stability:
+def stability(T: _Array, P: _Array, w: _Array, normalisation: _Normalisation = "geometric") -> Stability:
     """L [-] and zone (eqs. 21/22)."""
-def stability_distance(T: _Array, P: _Array, w: _Array, normalisation: _Normalisation = "published") -> _Float:
-    """L [-] (eqs. 21/22); normalisation 'published', 'exact' or 'geometric'."""
+def stability_distance(T: _Array, P: _Array, w: _Array, normalisation: _Normalisation = "geometric") -> _Float:
+    """L [-] (eqs. 21/22); normalisation 'geometric' (default), 'published' or 'exact'."""
 
 # ---- strength and modulus (eqs. 16, 17, 23, 24) ----
 def peak_deviator_stress(L: _Array) -> _Float:
@@ -193,13 +193,13 @@ def peak_deviator_stress(L: _Array) -> _Float:
 def secant_modulus(L: _Array) -> _Float:
     """E50 = 888.78 MPa L + 150.49 MPa [Pa] (eq. 17)."""
 def compressive_strength(T: _Array, P: _Array, w: _Array, alpha_s: _Array = 30.0,
-                         normalisation: _Normalisation = "published") -> _Float:
+                         normalisation: _Normalisation = "geometric") -> _Float:
     """sigma_c [Pa] (eq. 23)."""
 def tensile_strength(T: _Array, P: _Array, w: _Array, alpha_s: _Array = 30.0,
-                     normalisation: _Normalisation = "published") -> _Float:
+                     normalisation: _Normalisation = "geometric") -> _Float:
     """sigma_t [Pa] (eq. 23)."""
 def solve_tensile_strength(T: _Array, P: _Array, w: _Array, alpha_s: _Array = 30.0,
-                           normalisation: _Normalisation = "published",
+                           normalisation: _Normalisation = "geometric",
                            solver: _Solver = "closed_form") -> TensileSolution:
     """sigma_t, s, zone, iterations, status (eq. 23)."""
 def wright_omega(xi: _Array) -> _Float:
@@ -225,7 +225,7 @@ def constant_size_effect(alpha: float = 30.0) -> SizeEffect: ...
 def weibull_size_effect(weibull_modulus: float, reference_volume: float = ...) -> SizeEffect: ...
 def alpha_s(size_effect: Union[SizeEffect, float, None], bond_volume: _Array = 0.0) -> _Float:
     """alpha_s [-] for a bond of volume [m^3]."""
-def hydrate_properties(T: _Array, P: _Array, w: _Array, normalisation: _Normalisation = "published",
+def hydrate_properties(T: _Array, P: _Array, w: _Array, normalisation: _Normalisation = "geometric",
                        size_effect: Union[SizeEffect, float, None] = None, tensile_solver: _Solver = "closed_form",
                        bond_volume: _Array = 0.0) -> HydrateProperties:
     """E_b, sigma_c, sigma_t [Pa], L, zone from T [K], P [Pa], w [wt%] (eqs. 17, 21-24)."""
