@@ -45,7 +45,7 @@ struct Config {
   double temperature = 278.0;              ///< K
   double pore_pressure = 10e6;             ///< Pa
   double salinity = 0.0;                   ///< wt% NaCl
-  std::string normalisation = "published"; ///< published | exact | geometric (reading of eqs. 21/22)
+  std::string normalisation = "geometric"; ///< geometric | published | exact (reading of eqs. 21/22)
   double saturation = 0.40;                ///< target S_MH (-), lambda is solved from it
   std::string size_effect = "constant";    ///< constant | weibull (alpha_s of each bond from its volume, eq. 24)
   double alpha_s = 30.0;                   ///< size-effect factor of eq. 23 when size_effect = constant (-)
