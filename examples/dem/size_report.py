@@ -2,7 +2,8 @@
 """Size effect and hypotheses of the IC structural yield (examples/dem/run_size.sh, run_hypotheses.sh).
 
   examples/dem/size_report.py [SIZE_DIR] [--hypotheses HYP_DIR]
-      SIZE_DIR (default build/dem_size): nN_sS/ic_wW/summary.json -> SIZE_DIR/plots/size_effect.{md,png}
+      SIZE_DIR (default build/dem_size): nN_sS/ic_wW/summary.json -> SIZE_DIR/plots/size_effect.{md,png};
+      nN_sS/csrETA_wW and nN_sS/ctcMPA_wW (run_size.sh N:SEED:WS:TESTS) -> SIZE_DIR/plots/paths.md
       HYP_DIR: VARIANT/ic_wW/summary.json -> HYP_DIR/plots/hypotheses.md; and the yield-definition
       variants, recomputed from the time series of HYP_DIR/base (and of the 1,500-sphere size runs)
 
@@ -20,6 +21,11 @@ import re
 import statistics
 
 PAPER = {0: (8.39, 8.30), 3: (7.30, 7.20), 6: (4.46, 4.37), 10: (2.30, 2.30)}  # MPa, macro, micro
+PAPER_CSR = {  # (eta, w): macro yield, MPa (docs/physics.md 9)
+    (0.3, 0): 3.31, (0.6, 0): 5.39, (0.9, 0): 6.72, (0.3, 3): 2.88, (0.6, 3): 4.59, (0.9, 3): 5.70,
+    (0.3, 6): 2.26, (0.6, 6): 3.53, (0.9, 6): 4.32, (0.3, 10): 1.30, (0.6, 10): 1.96, (0.9, 10): 3.17,
+}
+PAPER_CTC_SLOPE = (-0.3, -0.06)  # MPa per wt%: peak and residual deviator (the paper's Figs. 19-22)
 WS = (0, 3, 6, 10)
 
 
@@ -320,6 +326,78 @@ def size_report(size_dir, hyp_dir=None):
     print("\n".join(md))
 
 
+def mean_sd(v):
+    if not v:
+        return "-"
+    return f"{statistics.mean(v):.2f}" + (f" +- {statistics.stdev(v):.2f}" if len(v) > 1 else "")
+
+
+def lsq_slope(xs, ys):
+    if len(xs) < 2:
+        return None
+    mx, my = statistics.mean(xs), statistics.mean(ys)
+    den = sum((x - mx) ** 2 for x in xs)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / den if den else None
+
+
+def paths_report(size_dir):
+    """CSR structural yield and CTC peak / residual deviator against size, from run_size.sh TESTS runs."""
+    runs = {}  # (test, case, N) -> {w: [summaries]}
+    for f in sorted(glob.glob(os.path.join(size_dir, "n*_s*/*_w*/summary.json"))):
+        m = re.search(r"n(\d+)_s(\d+)/(csr|ctc)([0-9.]+)_w(\d+)/summary.json$", f)
+        if not m:
+            continue
+        n, test, case, w = int(m.group(1)), m.group(3), float(m.group(4)), int(m.group(5))
+        runs.setdefault((test, case, n), {}).setdefault(w, []).append(load(f))
+    if not runs:
+        return
+    md = ["## CSR and CTC against sample size (geometric reading)", "",
+          "CSR: macro structural yield (MPa), mean +- sd over samples (count), and off the paper:", "",
+          "| eta | spheres | " + " | ".join(f"{w} wt%" for w in WS) + " | 10/0 | CPU s per run |",
+          "|---|---|" + "---|" * (len(WS) + 2)]
+    for (test, case, n), per_w in sorted(runs.items()):
+        if test != "csr":
+            continue
+        cells, cpu = [], []
+        for w in WS:
+            v = [stress(s, "yield_macro") for s in per_w.get(w, []) if s.get("yield_macro")]
+            cpu += [s["cpu_time_s"] for s in per_w.get(w, []) if s.get("cpu_time_s")]
+            paper = PAPER_CSR.get((round(case, 2), w))
+            cells.append("-" if not v else mean_sd(v) + f" ({len(v)})" +
+                         (f" ({100 * (statistics.mean(v) / paper - 1):+.0f} %)" if paper else ""))
+        r0 = [stress(s, "yield_macro") for s in per_w.get(0, []) if s.get("yield_macro")]
+        r10 = [stress(s, "yield_macro") for s in per_w.get(10, []) if s.get("yield_macro")]
+        ratio = f"{statistics.mean(r10) / statistics.mean(r0):.2f}" if r0 and r10 else "-"
+        md.append(f"| {case:g} | {n} | " + " | ".join(cells) + f" | {ratio} | "
+                  f"{'-' if not cpu else f'{min(cpu):.0f}-{max(cpu):.0f}'} |")
+    for eta in sorted({c for t, c, _ in runs if t == "csr"}):
+        md.append(f"| {eta:g} | paper | " + " | ".join(f"{PAPER_CSR[(round(eta, 2), w)]:.2f}" for w in WS) +
+                  f" | {PAPER_CSR[(round(eta, 2), 10)] / PAPER_CSR[(round(eta, 2), 0)]:.2f} | |")
+    md += ["", "CTC: peak deviator q (MPa), mean +- sd over samples (count); slope per +1 wt% by least squares "
+           f"over the runs (paper: peak {PAPER_CTC_SLOPE[0]}, residual {PAPER_CTC_SLOPE[1]} MPa/wt%):", "",
+           "| sigma3 MPa | spheres | " + " | ".join(f"{w} wt%" for w in WS) +
+           " | peak slope | residual slope | CPU s per run |", "|---|---|" + "---|" * (len(WS) + 3)]
+    for (test, case, n), per_w in sorted(runs.items()):
+        if test != "ctc":
+            continue
+        cells, xs, yp, yr, cpu = [], [], [], [], []
+        for w in WS:
+            v = [s["peak_q_Pa"] / 1e6 for s in per_w.get(w, [])]
+            cpu += [s["cpu_time_s"] for s in per_w.get(w, []) if s.get("cpu_time_s")]
+            for s in per_w.get(w, []):
+                xs.append(w); yp.append(s["peak_q_Pa"] / 1e6); yr.append(s["residual_q_Pa"] / 1e6)
+            cells.append("-" if not v else mean_sd(v) + f" ({len(v)})")
+        sp, sr = lsq_slope(xs, yp), lsq_slope(xs, yr)
+        md.append(f"| {case:g} | {n} | " + " | ".join(cells) +
+                  f" | {'-' if sp is None else f'{sp:.3f}'} | {'-' if sr is None else f'{sr:.3f}'} | "
+                  f"{'-' if not cpu else f'{min(cpu):.0f}-{max(cpu):.0f}'} |")
+    out = os.path.join(size_dir, "plots")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "paths.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
 def start_coordination(run_dir):
     """Z_m (all contacts) and Z_m of the intact bonds at the first row of the loading stage."""
     try:
@@ -386,6 +464,7 @@ def main():
     a = ap.parse_args()
     if os.path.isdir(a.size_dir):
         size_report(a.size_dir, a.hypotheses)
+        paths_report(a.size_dir)
     if a.hypotheses:
         hypotheses_report(a.hypotheses)
 
