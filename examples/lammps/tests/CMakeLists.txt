@@ -145,6 +145,26 @@ set_tests_properties(${_t}run_second_format1 PROPERTIES FIXTURES_REQUIRED altere
                      FAIL_REGULAR_EXPRESSION "ERROR")
 compare(restart_format1_continues_published second_exact_as_published second_format1 0 ${_after})
 
+# 2d. The restart with `normalisation geometric` (pair thmc's default reading: bonds about 9x weaker
+#     than published, 250 of the 1301 break, most in a cascade from step 1850 to 2200), written at
+#     step 2000, inside the cascade and in a step where a bond breaks (broken 82 -> 83): reading it
+#     and running on gives the same table, to the bit, as the second run of one process, every 10
+#     steps (counts, broken bonds by mode, stresses). There is no geometric comparison against the
+#     uninterrupted run: a new run starts from forces evaluated in the box of the end of its first
+#     step and with full-step velocities (LAMMPS's run setup, the same with gran/hooke/history),
+#     1e-6..1e-4 of the stresses one step later, and in the cascade that decides a bond (README,
+#     Restarts).
+set(_restart geometric.restart)
+set(_split 2000)
+run_sample(split_geometric 1 -var mode split -var normalisation geometric -var every 10)
+run_sample(first_geometric 1 -var mode first -var normalisation geometric -var every 10)
+set_tests_properties(${_t}run_first_geometric PROPERTIES FIXTURES_SETUP "first_geometric;geometric_restart_file")
+run_sample(second_geometric 1 -var mode second -var every 10)
+set_tests_properties(${_t}run_second_geometric PROPERTIES FIXTURES_REQUIRED geometric_restart_file)
+compare(restart_continues_run_geometric split_geometric second_geometric 0 2001)
+set(_restart sample.restart)
+set(_split 1500)
+
 # 2c. A reading that pair_style thmc does not know is refused, naming it and the accepted ones.
 add_test(NAME ${_t}refuses_normalisation
          COMMAND ${_lmp} -in ${_deck} -log none -var normalisation Published -var steps 10
