@@ -3,7 +3,8 @@
 
   examples/dem/size_report.py [SIZE_DIR] [--hypotheses HYP_DIR]
       SIZE_DIR (default build/dem_size): nN_sS/ic_wW/summary.json -> SIZE_DIR/plots/size_effect.{md,png};
-      nN_sS/csrETA_wW and nN_sS/ctcMPA_wW (run_size.sh N:SEED:WS:TESTS) -> SIZE_DIR/plots/paths.md
+      nN_sS/csrETA_wW and nN_sS/ctcMPA_wW (run_size.sh N:SEED:WS:TESTS) -> SIZE_DIR/plots/paths.{md,png}
+      --figures DIR: copies both plots to DIR (examples/dem/figures holds the REPORT's copies)
       HYP_DIR: VARIANT/ic_wW/summary.json -> HYP_DIR/plots/hypotheses.md; and the yield-definition
       variants, recomputed from the time series of HYP_DIR/base (and of the 1,500-sphere size runs)
 
@@ -393,6 +394,47 @@ def paths_report(size_dir):
                   f"{'-' if not cpu else f'{min(cpu):.0f}-{max(cpu):.0f}'} |")
     out = os.path.join(size_dir, "plots")
     os.makedirs(out, exist_ok=True)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        etas = sorted({c for t, c, _ in runs if t == "csr"})
+        s3s = sorted({c for t, c, _ in runs if t == "ctc"})
+        cols = max(len(etas), len(s3s), 1)
+        fig, axes = plt.subplots(2, cols, figsize=(4.2 * cols, 7.6), squeeze=False)
+        for row, (test, cases, key, label) in enumerate(
+                [("csr", etas, "yield_macro", "CSR structural yield, macro (MPa)"),
+                 ("ctc", s3s, "peak_q_Pa", "CTC peak deviator q (MPa)")]):
+            for col in range(cols):
+                ax = axes[row][col]
+                if col >= len(cases):
+                    ax.axis("off")
+                    continue
+                case = cases[col]
+                if test == "csr":
+                    ax.plot(WS, [PAPER_CSR[(round(case, 2), w)] for w in WS], "ks-", label="paper (~40,000)")
+                sizes = sorted({n for t, c, n in runs if t == test and c == case})
+                for k, n in enumerate(sizes):
+                    per_w = runs[(test, case, n)]
+                    ws, mu, sd = [], [], []
+                    for w in WS:
+                        v = [(stress(x, key) if key == "yield_macro" else x[key] / 1e6) for x in per_w.get(w, [])]
+                        v = [a for a in v if a]
+                        if v:
+                            ws.append(w + 0.15 * (k - 0.5)); mu.append(statistics.mean(v))
+                            sd.append(statistics.stdev(v) if len(v) > 1 else 0)
+                    if ws:
+                        cnt = max(len(per_w.get(w, [])) for w in WS)
+                        ax.errorbar(ws, mu, yerr=sd, fmt="o-", capsize=3, label=f"{n:,} spheres, {cnt} sample(s)")
+                ax.set_title(f"eta = {case:g}" if test == "csr" else f"sigma3 = {case:g} MPa", fontsize=10)
+                ax.set_xlabel("salinity w (wt% NaCl)"); ax.set_ylabel(label); ax.set_ylim(0, None)
+                ax.legend(fontsize=7)
+        fig.suptitle("CSR and CTC against sample size, geometric L (error bars: sd over samples)", fontsize=11)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "paths.png"), dpi=110)
+        md += ["", "Plot: paths.png"]
+    except ImportError:
+        pass
     with open(os.path.join(out, "paths.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("\n".join(md))
@@ -461,10 +503,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("size_dir", nargs="?", default="build/dem_size")
     ap.add_argument("--hypotheses", metavar="HYP_DIR")
+    ap.add_argument("--figures", metavar="DIR", help="also copy the plots here (examples/dem/figures, kept with the REPORT)")
     a = ap.parse_args()
     if os.path.isdir(a.size_dir):
         size_report(a.size_dir, a.hypotheses)
         paths_report(a.size_dir)
+        if a.figures:
+            import shutil
+            os.makedirs(a.figures, exist_ok=True)
+            for name in ("size_effect.png", "paths.png"):
+                src = os.path.join(a.size_dir, "plots", name)
+                if os.path.exists(src):
+                    shutil.copyfile(src, os.path.join(a.figures, name))
     if a.hypotheses:
         hypotheses_report(a.hypotheses)
 
