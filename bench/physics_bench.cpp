@@ -47,7 +47,8 @@ BENCHMARK(BM_TensileStrength)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->ArgName("solver")
 
 void BM_HydrateProperties(benchmark::State& bm) {
   const auto pts = points();
-  const thmc::HydrateOptions<double> options{};
+  thmc::HydrateOptions<double> options{};
+  options.normalisation = static_cast<thmc::Normalisation>(bm.range(0));
   std::size_t i = 0;
   for (auto _ : bm) {
     const Point& p = pts[i++ & 255];
@@ -55,7 +56,7 @@ void BM_HydrateProperties(benchmark::State& bm) {
   }
   bm.SetItemsProcessed(bm.iterations());
 }
-BENCHMARK(BM_HydrateProperties);
+BENCHMARK(BM_HydrateProperties)->Arg(0)->Arg(2)->ArgName("normalisation");  // published, geometric (the default)
 
 void BM_BondStiffness(benchmark::State& bm) {
   // range(0) = r2/r1 in percent: 100 = equal radii (closed form in n, m), else unequal.
