@@ -108,5 +108,7 @@ std::vector<std::string> sample_keys();
 std::string value_of(const Config& c, const std::string& key);
 /// One line per key: name, default, unit, meaning (for --help).
 std::string describe_keys();
+/// The reading of L that hydrate.normalisation names (its value is checked when it is set).
+thmc::Normalisation normalisation_of(const Config& c);
 
 }  // namespace dem

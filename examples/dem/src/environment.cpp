@@ -68,12 +68,6 @@ std::string path_file_text(const std::string& file) {
   return out;
 }
 
-thmc::Normalisation normalisation(const std::string& s) {
-  if (s == "geometric") return thmc::Normalisation::geometric;
-  if (s == "exact") return thmc::Normalisation::exact;
-  return thmc::Normalisation::published;
-}
-
 int axis_index(const std::string& a) { return a == "x" ? 0 : a == "y" ? 1 : 2; }
 
 bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b)); }
@@ -256,7 +250,7 @@ void Simulation::apply_environment(double t) {
   const int ax = axis_index(cfg_.env_axis);
   const double lo = axes_[ax].lo, hi = axes_[ax].hi, centre = 0.5 * (lo + hi);
   thmc::HydrateOptions<double> options{};
-  options.normalisation = normalisation(cfg_.normalisation);
+  options.normalisation = normalisation_of(cfg_);
   Config site_cfg = cfg_;
   const auto properties = [&](const EnvironmentPoint& p) {
     site_cfg.temperature = p.temperature, site_cfg.pore_pressure = p.pressure, site_cfg.salinity = p.salinity;

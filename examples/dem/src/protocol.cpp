@@ -12,12 +12,6 @@
 namespace dem {
 namespace {
 
-thmc::Normalisation normalisation(const std::string& s) {
-  if (s == "geometric") return thmc::Normalisation::geometric;
-  if (s == "exact") return thmc::Normalisation::exact;
-  return thmc::Normalisation::published;
-}
-
 // (2 N_c - N_p1) / (N_p - N_p1 - N_p0) from the per-particle contact counts.
 double mechanical_coordination(const std::vector<std::uint32_t>& count, std::int64_t contacts) {
   std::int64_t p0 = 0, p1 = 0;
@@ -422,7 +416,7 @@ std::size_t Simulation::form_hydrate() {
   lambda_ = lam.lambda;
   saturation_ = lam.achieved_saturation;
   thmc::HydrateOptions<double> options{};
-  options.normalisation = normalisation(cfg_.normalisation);
+  options.normalisation = normalisation_of(cfg_);
   // hydrate_ (summary.json, environment changes): a bond between two mean spheres at g = 0.
   const double rm = cfg_.mean_radius;
   hydrate_ = scene_hydrate_properties(cfg_, options, weibull_volume(rm, rm, 0.0, lambda_));
