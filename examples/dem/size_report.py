@@ -228,6 +228,22 @@ class E0Curve:
         return "; ".join(f"{w} wt%: " + ", ".join(f"e0 {e:.3f} -> {math.exp(y):.2f}" for e, y in self.pts[w]) for w in WS)
 
 
+def mean_sd(v):
+    """'mean +- sd' of the values (two decimals; the sd only for more than one), '-' for none."""
+    if not v:
+        return "-"
+    return f"{statistics.mean(v):.2f}" + (f" +- {statistics.stdev(v):.2f}" if len(v) > 1 else "")
+
+
+def errorbar_against_salinity(ax, values, shift, label):
+    """values: {w: [one value per sample]}: mean against w + shift, error bar the sd (0 for one sample)."""
+    ws = [w for w in WS if values.get(w)]
+    if ws:
+        ax.errorbar([w + shift for w in ws], [statistics.mean(values[w]) for w in ws],
+                    yerr=[statistics.stdev(values[w]) if len(values[w]) > 1 else 0 for w in ws],
+                    fmt="o-", capsize=3, label=label)
+
+
 def size_report(size_dir, hyp_dir=None):
     rows = {}  # (N, seed) -> {w: (macro, micro, e0)}
     for f in sorted(glob.glob(os.path.join(size_dir, "n*_s*/ic_w*/summary.json"))):
@@ -260,14 +276,13 @@ def size_report(size_dir, hyp_dir=None):
                 mu = statistics.mean(v)
                 sd = statistics.stdev(v) if len(v) > 1 else None
                 per_w[w] = (mu, sd, len(v))
-                cells.append(f"{mu:.2f}" + (f" +- {sd:.2f}" if sd is not None else "") +
-                             f" ({100 * (mu / PAPER[w][0] - 1):+.0f} %)")
+                cells.append(mean_sd(v) + f" ({100 * (mu / PAPER[w][0] - 1):+.0f} %)")
             else:
                 cells.append("-")
         stats[n] = per_w
         k = max((v[2] for v in per_w.values()), default=0)
         ratios = [r[10][0] / r[0][0] for (nn, _), r in rows.items() if nn == n and 10 in r and 0 in r and r[10][0] and r[0][0]]
-        rt = (f"{statistics.mean(ratios):.2f}" + (f" +- {statistics.stdev(ratios):.2f}" if len(ratios) > 1 else "")) if ratios else "-"
+        rt = mean_sd(ratios)
         md.append(f"| {n} | {k} | " + " | ".join(cells) + f" | {rt} |")
     md.append("| paper (~40,000) | | " + " | ".join(f"{PAPER[w][0]:.2f}" for w in WS) + f" | {PAPER[10][0] / PAPER[0][0]:.2f} |")
     curve = E0Curve(hyp_dir) if hyp_dir else None
@@ -281,8 +296,7 @@ def size_report(size_dir, hyp_dir=None):
             cells, rat = [], []
             for w in WS:
                 v = [r[w][0] * sens.factor(w, r[w][2]) for (nn, _), r in rows.items() if nn == n and w in r and r[w][0]]
-                cells.append("-" if not v else f"{statistics.mean(v):.2f}" + (f" +- {statistics.stdev(v):.2f}" if len(v) > 1 else "") +
-                             f" ({100 * (statistics.mean(v) / PAPER[w][0] - 1):+.0f} %)")
+                cells.append("-" if not v else mean_sd(v) + f" ({100 * (statistics.mean(v) / PAPER[w][0] - 1):+.0f} %)")
             for (nn, _), r in rows.items():
                 if nn == n and 0 in r and 10 in r and r[0][0] and r[10][0]:
                     rat.append(r[10][0] * sens.factor(10, r[10][2]) / (r[0][0] * sens.factor(0, r[0][2])))
@@ -298,18 +312,13 @@ def size_report(size_dir, hyp_dir=None):
         for ax, (title, corr) in zip(axes[0], panels):
             ax.plot(WS, [PAPER[w][0] for w in WS], "ks-", label="paper (~40,000 spheres, e0 = 1.0)")
             for k, n in enumerate(sizes):
-                ws, mu, sd, cnt = [], [], [], []
-                for w in WS:
-                    v = [r[w][0] * (corr.factor(w, r[w][2]) if corr else 1.0)
-                         for (nn, _), r in rows.items() if nn == n and w in r and r[w][0]]
-                    if v:
-                        ws.append(w); mu.append(statistics.mean(v)); cnt.append(len(v))
-                        sd.append(statistics.stdev(v) if len(v) > 1 else 0)
-                if ws:
+                values = {w: [r[w][0] * (corr.factor(w, r[w][2]) if corr else 1.0)
+                              for (nn, _), r in rows.items() if nn == n and w in r and r[w][0]] for w in WS}
+                if any(values.values()):
                     e0s = sorted({round(next(iter(r.values()))[2], 3) for (nn, _), r in rows.items() if nn == n})
-                    ax.errorbar([w + 0.15 * (k - 1) for w in ws], mu, yerr=sd, fmt="o-", capsize=3,
-                                label=f"{n:,} spheres, {max(cnt)} sample(s), e0 {e0s[0]:.2f}" +
-                                      (f"-{e0s[-1]:.2f}" if len(e0s) > 1 else ""))
+                    errorbar_against_salinity(ax, values, 0.15 * (k - 1),
+                                              f"{n:,} spheres, {max(len(v) for v in values.values())} sample(s), "
+                                              f"e0 {e0s[0]:.2f}" + (f"-{e0s[-1]:.2f}" if len(e0s) > 1 else ""))
             ax.set_xlabel("salinity w (wt% NaCl)"); ax.set_ylabel("IC structural yield, macro (MPa)")
             ax.set_title(f"geometric L, {title}", fontsize=10)
             ax.set_ylim(0, None); ax.legend(fontsize=8)
@@ -325,12 +334,6 @@ def size_report(size_dir, hyp_dir=None):
     with open(os.path.join(out, "size_effect.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("\n".join(md))
-
-
-def mean_sd(v):
-    if not v:
-        return "-"
-    return f"{statistics.mean(v):.2f}" + (f" +- {statistics.stdev(v):.2f}" if len(v) > 1 else "")
 
 
 def lsq_slope(xs, ys):
@@ -416,16 +419,10 @@ def paths_report(size_dir):
                 sizes = sorted({n for t, c, n in runs if t == test and c == case})
                 for k, n in enumerate(sizes):
                     per_w = runs[(test, case, n)]
-                    ws, mu, sd = [], [], []
-                    for w in WS:
-                        v = [(stress(x, key) if key == "yield_macro" else x[key] / 1e6) for x in per_w.get(w, [])]
-                        v = [a for a in v if a]
-                        if v:
-                            ws.append(w + 0.15 * (k - 0.5)); mu.append(statistics.mean(v))
-                            sd.append(statistics.stdev(v) if len(v) > 1 else 0)
-                    if ws:
-                        cnt = max(len(per_w.get(w, [])) for w in WS)
-                        ax.errorbar(ws, mu, yerr=sd, fmt="o-", capsize=3, label=f"{n:,} spheres, {cnt} sample(s)")
+                    values = {w: [a for a in ((stress(x, key) if key == "yield_macro" else x[key] / 1e6)
+                                              for x in per_w.get(w, [])) if a] for w in WS}
+                    cnt = max(len(per_w.get(w, [])) for w in WS)
+                    errorbar_against_salinity(ax, values, 0.15 * (k - 0.5), f"{n:,} spheres, {cnt} sample(s)")
                 ax.set_title(f"eta = {case:g}" if test == "csr" else f"sigma3 = {case:g} MPa", fontsize=10)
                 ax.set_xlabel("salinity w (wt% NaCl)"); ax.set_ylabel(label); ax.set_ylim(0, None)
                 ax.legend(fontsize=7)
