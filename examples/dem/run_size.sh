@@ -55,13 +55,16 @@ for g in "${groups[@]}"; do
   tests=${tests:-ic}
   base="$out/n${n}_s${seed}"
   common=(sample.particles="$n" sample.seed="$seed")
+  cube=0 prism=0
   for t in ${tests//,/ }; do
     case $t in
-      ic|csr*) run "$base/sample" "$scenes/ic.cfg" "${common[@]}" test=prepare ;;
-      ctc*) run "$base/sample_prism" "$scenes/ctc.cfg" "${common[@]}" test=prepare ;;
+      ic|csr*) cube=1 ;;
+      ctc*) prism=1 ;;
       *) echo "unknown test '$t' (ic, csrETA, ctcMPa)"; exit 2 ;;
     esac
   done
+  [ $cube = 0 ] || run "$base/sample" "$scenes/ic.cfg" "${common[@]}" test=prepare
+  [ $prism = 0 ] || run "$base/sample_prism" "$scenes/ctc.cfg" "${common[@]}" test=prepare
   for t in ${tests//,/ }; do
     for w in ${ws//,/ }; do
       law=(hydrate.normalisation=geometric hydrate.salinity="$w")
