@@ -21,6 +21,20 @@ target_include_directories(thmc INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(thmc INTERFACE cxx_std_17)
 
+# Bit identity of the batched and the scalar law (thmc/batch.hpp) needs every a * b + c rounded
+# twice: on FMA targets (-march=native, -mfma) that means -ffp-contract=off. Consumers link
+# thmc::no_fp_contract to get it, or configure with THMC_NO_FP_CONTRACT=ON to give it to every
+# user of thmc::thmc.
+option(THMC_NO_FP_CONTRACT "Compile every consumer of thmc::thmc with -ffp-contract=off" OFF)
+add_library(thmc_no_fp_contract INTERFACE)
+add_library(thmc::no_fp_contract ALIAS thmc_no_fp_contract)
+set_target_properties(thmc_no_fp_contract PROPERTIES EXPORT_NAME no_fp_contract)
+target_compile_options(thmc_no_fp_contract INTERFACE
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang,IntelLLVM>:-ffp-contract=off>)
+if(THMC_NO_FP_CONTRACT)
+  target_link_libraries(thmc INTERFACE thmc_no_fp_contract)
+endif()
+
 # ---- flags for thmc's own targets (tests, benchmarks, examples); never exported ------------------
 add_library(thmc_project_options INTERFACE)
 target_compile_options(thmc_project_options INTERFACE -Wall -Wextra -Wpedantic
@@ -49,7 +63,7 @@ endif()
 if(THMC_INSTALL)
   include(CMakePackageConfigHelpers)
   set(THMC_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/thmc)  # arch-independent: header-only
-  install(TARGETS thmc EXPORT thmcTargets)
+  install(TARGETS thmc thmc_no_fp_contract EXPORT thmcTargets)
   install(DIRECTORY include/thmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT thmcTargets NAMESPACE thmc:: DESTINATION ${THMC_CMAKE_DIR})
   configure_package_config_file(cmake/thmcConfig.cmake.in ${PROJECT_BINARY_DIR}/thmcConfig.cmake

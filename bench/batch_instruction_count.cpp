@@ -48,7 +48,7 @@ double run(Path path, int contacts, int steps, double gap, thmc::BondStatus stat
     } else if (path == Path::kernel) {
       for (std::size_t b = 0; b < blocks; ++b) {
         B::update(p, sb[b], kb[b], 1e-8, s, fb[b]);
-        acc += fb[b].force_i.x.lane[0];
+        acc += fb[b].force_i.x[0];
       }
     } else {
       B::update(p, st.data(), k.data(), n, 1e-8, s, f.data());

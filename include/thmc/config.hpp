@@ -13,6 +13,26 @@
 #define THMC_HD
 #endif
 
+// THMC_INLINE marks the small functions of the per-step path (frame, history rotation, the parts'
+// steps): inlined into the step whatever the translation unit around them, so the scalar law and
+// each batch width get the same code whether or not other instantiations share the unit.
+#if defined(__CUDACC__) || defined(__HIPCC__)
+#define THMC_INLINE __forceinline__
+#elif defined(__GNUC__) || defined(__clang__)
+#define THMC_INLINE inline __attribute__((always_inline))
+#else
+#define THMC_INLINE inline
+#endif
+// THMC_NOINLINE keeps a path that most steps skip (a bond breaking, a large spin angle) out of
+// the inlined step.
+#if defined(__CUDACC__) || defined(__HIPCC__)
+#define THMC_NOINLINE __noinline__
+#elif defined(__GNUC__) || defined(__clang__)
+#define THMC_NOINLINE __attribute__((noinline))
+#else
+#define THMC_NOINLINE
+#endif
+
 // THMC_ASSERT checks preconditions of noexcept kernels in debug builds only.
 // Public (checked) entry points validate their arguments and throw thmc::invalid_argument instead.
 #ifndef THMC_ASSERT

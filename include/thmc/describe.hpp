@@ -42,10 +42,19 @@ struct FieldInfo {
 /// Calls visit(info, field) for every stored field of `state`, `state` const or not. Fields are
 /// leaves: Real, Vec3<Real>, std::int64_t or an enum; a nested struct's fields are visited with
 /// their names qualified ("bond.normal_stiffness"). Types with fields provide a static
-/// `visit_fields(S& s, V& visit)` template, S being the type itself or its const form.
+/// `visit_fields(V& visit, S&... s)` template that calls visit(info, s.field...) for each field,
+/// each S being one instance of the type's template (over any lane type, thmc/math/lane.hpp),
+/// const or not.
 template <class State, class Visitor>
 void for_each_field(State& state, Visitor&& visit) {
-  std::remove_const_t<State>::visit_fields(state, visit);
+  std::remove_const_t<State>::visit_fields(visit, state);
+}
+
+/// The same walk over several states of one layout at once (the same template over different
+/// lane types, e.g. a SIMD block and the per-contact states it holds): visit(info, a.f, b.f, ...).
+template <class Visitor, class First, class... Rest>
+void for_each_field_of(Visitor&& visit, First& first, Rest&... rest) {
+  std::remove_const_t<First>::visit_fields(visit, first, rest...);
 }
 
 namespace detail {

@@ -33,6 +33,7 @@ template <class Real, class Particle, class Bond = NoBond<Real>>
 struct ContactLaw {
   static_assert(std::is_floating_point_v<Real>, "thmc::ContactModel: Real must be a floating-point type");
 
+  using real_type = Real;
   using particle_part = Particle;
   using bond_part = Bond;
   using Parameters = ContactParametersOf<Real, typename Particle::Parameters>;
@@ -42,19 +43,23 @@ struct ContactLaw {
   static constexpr bool has_bond = Bond::is_bond;
   static constexpr bool has_environment_updates = has_bond && Bond::has_environment_updates;
 
+  /// The state over lane type L (thmc/math/lane.hpp): the frame, then the parts' slices.
+  /// StateOf<Real> is the per-contact State; StateOf<pack> the SoA block of thmc/batch.hpp.
+  template <class L>
+  struct StateOf : detail::FrameState<L>, Particle::template StateOf<L>, Bond::template StateOf<L> {
+    /// Every field: the normal, then the particle part's, then the bond part's.
+    template <class V, class... S>
+    static void visit_fields(V& visit, S&... s) {
+      visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step"}, s.normal...);
+      visit(FieldInfo{"gap", "m", Mirror::keep, "surface gap at the last step"}, s.gap...);
+      Particle::template StateOf<L>::visit_fields(visit, s...);
+      Bond::template StateOf<L>::visit_fields(visit, s...);
+    }
+  };
   /// Per-contact state: the parts' slices and the last normal. Value-initialise (`State s{}`)
   /// for a new, unbonded contact. Trivially copyable: a host keeps it in a flat array and
   /// writes it to restart files as bytes.
-  struct State : detail::FrameState<Real>, Particle::State, Bond::State {
-    /// Every field: the normal, then the particle part's, then the bond part's.
-    template <class S, class V>
-    static void visit_fields(S& s, V& visit) {
-      visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step"}, s.normal);
-      visit(FieldInfo{"gap", "m", Mirror::keep, "surface gap at the last step"}, s.gap);
-      Particle::State::visit_fields(static_cast<detail::same_const_t<S, typename Particle::State>&>(s), visit);
-      Bond::State::visit_fields(static_cast<detail::same_const_t<S, typename Bond::State>&>(s), visit);
-    }
-  };
+  using State = StateOf<Real>;
   static_assert(std::is_trivially_copyable_v<State>, "thmc::ContactModel: State must stay a plain value");
 
   struct StepResult {
@@ -66,29 +71,33 @@ struct ContactLaw {
   /// The incremental springs advance by the kinematics' velocities over dt, so dt is the time since
   /// the previous call for this contact (leapfrog: x_n with v_{n-1/2}); pass dt = 0 for an initial
   /// force evaluation. step_index is recorded as the breakage step if the bond fails in this step.
-  THMC_HD static StepResult step(const Parameters& params, const State& old, const PairKinematics<Real>& kin,
+  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old, const PairKinematics<Real>& kin,
                                  Real dt, std::int64_t step_index) noexcept {
     StepResult r;
     r.state = old;
-    r.forces = advance(params, old, contact_frame(kin, old.normal), kin.radius_i, kin.radius_j, dt, step_index, r.state);
+    advance<Real>(params, old, contact_frame(kin, old.normal), kin.radius_i, kin.radius_j, dt, step_index, r.state,
+                  r.forces);
     return r;
   }
 
   /// The same step from a frame the host built itself (e.g. thmc::plane_contact_frame for a
   /// sphere on a wall); radius_j is the partner's radius (plane_radius() for a plane).
-  THMC_HD static StepResult step(const Parameters& params, const State& old, const ContactFrame<Real>& frame,
+  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old, const ContactFrame<Real>& frame,
                                  Real radius_i, Real radius_j, Real dt, std::int64_t step_index) noexcept {
     StepResult r;
     r.state = old;
-    r.forces = advance(params, old, frame, radius_i, radius_j, dt, step_index, r.state);
+    advance<Real>(params, old, frame, radius_i, radius_j, dt, step_index, r.state, r.forces);
     return r;
   }
 
   /// The same step with the state updated in place (what a host with a flat state array calls):
   /// identical results to step(), without copying the unchanged parts of the state.
-  THMC_HD static ContactForces<Real> update(const Parameters& params, State& state, const PairKinematics<Real>& kin,
+  THMC_HD THMC_INLINE static ContactForces<Real> update(const Parameters& params, State& state, const PairKinematics<Real>& kin,
                                             Real dt, std::int64_t step_index) noexcept {
-    return advance(params, state, contact_frame(kin, state.normal), kin.radius_i, kin.radius_j, dt, step_index, state);
+    ContactForces<Real> out;
+    advance<Real>(params, state, contact_frame(kin, state.normal), kin.radius_i, kin.radius_j, dt, step_index, state,
+                  out);
+    return out;
   }
 
   /// Total stiffnesses of the contact in its current state (particle part while the spheres
@@ -124,7 +133,7 @@ struct ContactLaw {
     static_assert(has_environment_updates,
                   "thmc::ContactModel::update_environment needs feature::environment_updates");
     State s = old;
-    if constexpr (has_environment_updates) Bond::follow_environment(s, hydrate);
+    if constexpr (has_environment_updates) Bond::template follow_environment<Real>(s, hydrate);
     return s;
   }
 
@@ -135,33 +144,43 @@ struct ContactLaw {
   /// parts equals its plane limit to rounding (2 r_i for Table 2's R, r_i for Hertz's R*).
   THMC_HD static constexpr Real plane_radius(Real radius_i) noexcept { return radius_i * Real(0x1p60); }
 
- protected:
-  // The step itself. `s` starts as a copy of `old` or is `old` itself: every field of old is read
-  // before the same field of s is written.
-  THMC_HD static ContactForces<Real> advance(const Parameters& params, const State& old, const ContactFrame<Real>& f,
-                                             Real radius_i, Real radius_j, Real dt, std::int64_t step_index,
-                                             State& s) noexcept {
-    const Vec3<Real>& n = f.normal;
-    const bool first = dot(old.normal, old.normal) == Real(0);
-    const Vec3<Real> old_normal = first ? n : old.normal;
-    const Real closing = first ? Real(0) : old.gap - f.gap;
+  /// The step itself over lanes L (Real: one contact; a SIMD pack: W contacts, thmc/batch.hpp),
+  /// from the current frame: the new state in `s`, the forces in `out`. `s` starts as a copy of
+  /// `old` or is `old` itself: every field of old is read before the same field of s is written.
+  /// `broke`, when given, receives the lanes whose bond broke in this step.
+  template <class L>
+  THMC_HD THMC_INLINE static void advance(const Parameters& params, const StateOf<L>& old, const ContactFrame<L>& f,
+                                          const L& radius_i, const L& radius_j, const L& dt, std::int64_t step_index,
+                                          StateOf<L>& s, ContactForces<L>& out,
+                                          lane::mask_t<L>* broke = nullptr) noexcept {
+    const Vec3<L>& n = f.normal;
+    const auto first = dot(old.normal, old.normal) == L(0);
+    const Vec3<L> old_normal = lane::select(first, n, old.normal);
+    const L closing = lane::select(first, L(0), old.gap - f.gap);
     s.normal = n;
     s.gap = f.gap;
-    const HistoryRotation<Real> rotation = history_rotation(old_normal, f, dt);
-    const ContactFrame<Real> rates = mid_step_rates(f, rotation, closing);
-    const ContactStep<Real> c{rates, rotation, radius_i, radius_j, dt, step_index, closing};
-    ContactSums<Real> sums;
+    const HistoryRotation<L> rotation = history_rotation(old_normal, f, dt);
+    const ContactFrame<L> rates = mid_step_rates(f, rotation, closing);
+    const ContactStep<L> c{rates, rotation, radius_i, radius_j, dt, step_index, closing};
+    ContactSums<L> sums;
     Particle::step(params, old, s, c, sums);
     Bond::step(params, old, s, c, sums);
+    if (broke) *broke = sums.broke;
     // Totals (eqs. 1-4): the shear forces act at the contact point; the moments act on i, their
     // opposites on j.
-    ContactForces<Real> out;
     out.bond_force_i = sums.bond_force_i;
     out.force_i = sums.particle_force_i + sums.bond_force_i;
-    const Vec3<Real> arm = cross(n, sums.shear_i);
+    const Vec3<L> arm = cross(n, sums.shear_i);
     out.torque_i = arm * f.lever_i + sums.moment_i;
     out.torque_j = arm * f.lever_j - sums.moment_i;
-    return out;
+  }
+
+  /// Follows a change of T, P or w over lanes L (see update_environment): the block form.
+  template <class L>
+  THMC_HD static void follow_environment(StateOf<L>& s, const typename Bond::Environment& hydrate) noexcept {
+    static_assert(has_environment_updates,
+                  "thmc::ContactModel::follow_environment needs feature::environment_updates");
+    if constexpr (has_environment_updates) Bond::template follow_environment<L>(s, hydrate);
   }
 };
 

@@ -165,6 +165,7 @@ const char* const kKindNames[kinds] = {"unbonded apart", "touching",   "bonded a
 
 constexpr int kSteps = 8;
 constexpr int kLateStep = 3;
+constexpr int kEnvironmentStep = 5;  // T, P, w change before this step (environment updates)
 constexpr int kDegenerateStep = 5;
 constexpr double kDt = 1e-6;
 
@@ -291,9 +292,19 @@ struct Coverage {
   long long by_mode[2][4] = {};
 };
 
-template <class Real, unsigned Features, class Abi>
+// Every field bit for bit (padding bytes, which a copy need not keep, are not compared).
+template <class State>
+bool same_fields(const State& a, const State& b) {
+  bool same = true;
+  thmc::for_each_field_of([&](const thmc::FieldInfo&, const auto& x, const auto& y) {
+    same = same && std::memcmp(&x, &y, sizeof x) == 0;
+  }, a, b);
+  return same;
+}
+
+template <class Real, unsigned Features, class Abi, template <class, bool, bool> class Grains = thmc::LinearParticle>
 void run_equality(const char* label, std::size_t divisor) {
-  using Batch = thmc::batch::ContactBatch<Real, Features, Abi>;
+  using Batch = thmc::batch::ContactBatch<Real, Features, Abi, Grains>;
   using Model = typename Batch::Model;
   using State = typename Model::State;
   const auto contacts =
@@ -349,7 +360,7 @@ void run_equality(const char* label, std::size_t divisor) {
   }
   long long gathered_mismatches = 0;
 
-  const thmc::ContactParameters<Real> params{};
+  const typename Model::Parameters params{};
   std::vector<thmc::PairKinematics<Real>> kin(contacts);
   std::vector<thmc::ContactForces<Real>> f_scalar(contacts), f_batch(contacts);
   Coverage cov;
@@ -369,6 +380,20 @@ void run_equality(const char* label, std::size_t divisor) {
           scalar[c] = Model::create_bond(scalar[c], b, Real(3e9));
           batched[c] = Model::create_bond(batched[c], b, Real(3e9));
           Batch::set_lane(blocks[c / W], c % W, Model::create_bond(Batch::get_lane(blocks[c / W], c % W), b, Real(3e9)));
+        }
+      }
+      if constexpr (Model::has_environment_updates) {
+        // A change of T, P, w: scalar on the AoS states, the block form on the SoA blocks.
+        if (step == kEnvironmentStep) {
+          thmc::HydrateProperties<Real> hydrate{};
+          hydrate.youngs_modulus = Real(1.5e9);
+          hydrate.compressive_strength = Real(4e6);
+          hydrate.tensile_strength = Real(4e5);
+          for (std::size_t c = 0; c < contacts; ++c) {
+            scalar[c] = Model::update_environment(scalar[c], hydrate);
+            batched[c] = Model::update_environment(batched[c], hydrate);
+          }
+          for (auto& block : blocks) Batch::update_environment(block, hydrate);
         }
       }
     }
@@ -425,7 +450,7 @@ void run_equality(const char* label, std::size_t divisor) {
         bool broke_now = false;  // recorded in this step
         if constexpr (Model::has_bond)
           broke_now = st.bond_status == thmc::BondStatus::broken && st.breakage_step == step;
-        gathered_mismatches += std::memcmp(&st, &batched[first + l], sizeof st) != 0 ||
+        gathered_mismatches += !same_fields(st, batched[first + l]) ||
                                std::memcmp(&fl, &f_batch[first + l], sizeof fl) != 0 || broke_here != broke_now;
       }
     }
@@ -496,6 +521,17 @@ THMC_BATCH_CASE(DoubleFullOneLane, double, feature::full, simd::scalar_abi, 4)
 THMC_BATCH_CASE(FloatFull, float, feature::full, simd::native_abi<float>, 1)
 THMC_BATCH_CASE(FloatParticleOnly, float, feature::particle_only, simd::native_abi<float>, 4)
 THMC_BATCH_CASE(FloatFullSixteenLanes, float, feature::full, Float16, 4)
+THMC_BATCH_CASE(FloatAll, float, feature::all, simd::native_abi<float>, 4)
+
+// Hertz-Mindlin grains: the same law over lanes.
+#define THMC_BATCH_HM_CASE(name, Real, Features, Abi, divisor) \
+  TEST(BatchEquality, name) { run_equality<Real, Features, Abi, thmc::HertzMindlinParticle>(#name, divisor); }
+THMC_BATCH_HM_CASE(HertzMindlinDoubleFull, double, feature::full, simd::native_abi<double>, 4)
+THMC_BATCH_HM_CASE(HertzMindlinDoubleAll, double, feature::all, simd::native_abi<double>, 4)
+THMC_BATCH_HM_CASE(HertzMindlinDoubleParticleOnly, double, feature::particle_only, simd::native_abi<double>, 4)
+THMC_BATCH_HM_CASE(HertzMindlinDoubleFullEightLanes, double, feature::full, Double8, 4)
+THMC_BATCH_HM_CASE(HertzMindlinDoubleFullOneLane, double, feature::full, simd::scalar_abi, 4)
+THMC_BATCH_HM_CASE(HertzMindlinFloatFull, float, feature::full, simd::native_abi<float>, 4)
 
 // AoS <-> SoA: a state and kinematics survive the round trip bit for bit, remainder lanes repeat
 // contact 0, and store writes only the first count contacts.
@@ -524,7 +560,7 @@ TEST(BatchLayout, RoundTripAndRemainder) {
   for (std::size_t l = 0; l < W; ++l) {
     const Model::State back = Batch::get_lane(sb, l);
     EXPECT_EQ(std::memcmp(&back, &states[l < count ? l : 0], sizeof back), 0) << l;
-    EXPECT_EQ(kb.radius_j.lane[l], kin[l < count ? l : 0].radius_j) << l;
+    EXPECT_EQ(kb.radius_j[l], kin[l < count ? l : 0].radius_j) << l;
   }
   std::vector<Model::State> out(W + 1);
   std::memset(static_cast<void*>(out.data()), 0xab, out.size() * sizeof(Model::State));

@@ -12,9 +12,12 @@
 // package to every consumer's build for the same operations.)
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <experimental/simd>
+
+#include "thmc/math/lane.hpp"
 
 namespace thmc {
 namespace batch {
@@ -98,4 +101,43 @@ inline std::uint64_t bits(const mask<Real, Abi>& m) noexcept {
 
 }  // namespace simd
 }  // namespace batch
+
+namespace lane {
+/// A SIMD pack as the lane type of the law's parts (thmc/math/lane.hpp): one contact per lane.
+template <class Real, class Abi>
+struct LaneTraits<std::experimental::simd<Real, Abi>, void> {
+  using L = std::experimental::simd<Real, Abi>;
+  using scalar = Real;
+  using mask = std::experimental::simd_mask<Real, Abi>;
+  static constexpr std::size_t width = batch::simd::width<Real, Abi>;
+  template <class T>
+  using code = std::array<T, width>;
+
+  static L select(const mask& m, const L& a, const L& b) noexcept { return batch::simd::select(m, a, b); }
+  static L sqrt(const L& x) noexcept { return batch::simd::sqrt(x); }
+  static L fabs(const L& x) noexcept { return batch::simd::fabs(x); }
+  static L copysign(const L& magnitude, const L& sign) noexcept { return batch::simd::copysign(magnitude, sign); }
+  static Real get(const L& v, std::size_t l) noexcept { return v[l]; }
+  static void set(L& v, std::size_t l, Real x) noexcept { v[l] = x; }
+  template <class T>
+  static T& code_at(std::array<T, width>& c, std::size_t l) noexcept { return c[l]; }
+  template <class T>
+  static const T& code_at(const std::array<T, width>& c, std::size_t l) noexcept { return c[l]; }
+  template <class T>
+  static mask equal(const std::array<T, width>& c, T value) noexcept {
+    return L([&](auto l) { return c[l] == value ? Real(1) : Real(0); }) == L(Real(1));
+  }
+};
+template <class Real, class Abi>
+struct MaskTraits<std::experimental::simd_mask<Real, Abi>, void> {
+  using M = std::experimental::simd_mask<Real, Abi>;
+  static bool any(const M& m) noexcept { return batch::simd::any(m); }
+  static bool all(const M& m) noexcept { return batch::simd::all(m); }
+  template <class F>
+  static void for_each(const M& m, F&& f) noexcept {
+    for (std::size_t l = 0; l < batch::simd::width<Real, Abi>; ++l)
+      if (m[l]) f(l);
+  }
+};
+}  // namespace lane
 }  // namespace thmc

@@ -17,6 +17,7 @@
 
 #include "thmc/config.hpp"
 #include "thmc/error.hpp"
+#include "thmc/math/lane.hpp"
 
 namespace thmc {
 
@@ -49,15 +50,16 @@ namespace unchecked {
 
 /// R_nt = sigma_t A_b, R_nc = sigma_c A_b with A_b = pi R_b^2 (eqs. 6a,b).
 template <class Real>
-THMC_HD BondResistances<Real> bond_resistances(Real tensile_strength, Real compressive_strength,
-                                               Real bond_radius) noexcept {
-  const Real area = Real(3.14159265358979323846264338327950288L) * bond_radius * bond_radius;
+THMC_HD BondResistances<Real> bond_resistances(const Real& tensile_strength, const Real& compressive_strength,
+                                               const Real& bond_radius) noexcept {
+  const Real area = Real(lane::scalar_t<Real>(3.14159265358979323846264338327950288L)) * bond_radius * bond_radius;
   return {tensile_strength * area, compressive_strength * area, bond_radius};
 }
 
 /// S of eqs. 7-9 (N^2), factored: 4 (R_nt + F_n)(R_nc - F_n). Negative beyond the tips.
+/// (Real: one bond, or a SIMD pack of W, thmc/math/lane.hpp; so for eq. 5 below.)
 template <class Real>
-THMC_HD Real envelope_discriminant(Real normal_force, const BondResistances<Real>& r) noexcept {
+THMC_HD Real envelope_discriminant(const Real& normal_force, const BondResistances<Real>& r) noexcept {
   return Real(4) * (r.tensile + normal_force) * (r.compressive - normal_force);
 }
 
@@ -74,16 +76,18 @@ template <class Real>
 struct EnvelopeTerms {
   Real shear, rolling, twisting, capacity;
 };
-template <class Real>
-THMC_HD EnvelopeTerms<Real> envelope_terms(Real normal_force, Real shear_force_squared, Real rolling_moment_squared,
-                                           Real twisting_moment_squared, const BondResistances<Real>& r) noexcept {
+template <class L>
+THMC_HD inline EnvelopeTerms<L> envelope_terms(const L& normal_force, const L& shear_force_squared,
+                                        const L& rolling_moment_squared, const L& twisting_moment_squared,
+                                        const BondResistances<L>& r) noexcept {
+  using Real = lane::scalar_t<L>;
   // 1/0.145^2, 1/0.175^2, 1/0.189^2 (eqs. 7-9).
   constexpr Real shear_weight = Real(1) / (Real(0.145) * Real(0.145));
   constexpr Real rolling_weight = Real(1) / (Real(0.175) * Real(0.175));
   constexpr Real twisting_weight = Real(1) / (Real(0.189) * Real(0.189));
-  const Real rb2 = r.bond_radius * r.bond_radius;
-  return {shear_weight * rb2 * shear_force_squared, rolling_weight * rolling_moment_squared,
-          twisting_weight * twisting_moment_squared, rb2 * unchecked::envelope_discriminant(normal_force, r)};
+  const L rb2 = r.bond_radius * r.bond_radius;
+  return {L(shear_weight) * rb2 * shear_force_squared, L(rolling_weight) * rolling_moment_squared,
+          L(twisting_weight) * twisting_moment_squared, rb2 * unchecked::envelope_discriminant(normal_force, r)};
 }
 }  // namespace detail
 
@@ -110,10 +114,11 @@ THMC_HD Real twisting_resistance(Real normal_force, const BondResistances<Real>&
 /// Eq. 5 on squared magnitudes (N^2, N^2 m^2, N^2 m^2): broken when
 /// R_b^2 F_s^2 / 0.145^2 + M_r^2 / 0.175^2 + M_t^2 / 0.189^2 >= R_b^2 S. No sqrt, no division.
 /// A NaN load counts as broken.
-template <class Real>
-THMC_HD bool is_broken_squared(Real normal_force, Real shear_force_squared, Real rolling_moment_squared,
-                               Real twisting_moment_squared, const BondResistances<Real>& r) noexcept {
-  const detail::EnvelopeTerms<Real> t = detail::envelope_terms(
+template <class L>
+THMC_HD inline lane::mask_t<L> is_broken_squared(const L& normal_force, const L& shear_force_squared,
+                                          const L& rolling_moment_squared, const L& twisting_moment_squared,
+                                          const BondResistances<L>& r) noexcept {
+  const detail::EnvelopeTerms<L> t = detail::envelope_terms(
       normal_force, shear_force_squared, rolling_moment_squared, twisting_moment_squared, r);
   return !(t.shear + t.rolling + t.twisting < t.capacity);
 }

@@ -13,6 +13,7 @@
 #include "thmc/contact/timestep.hpp"
 #include "thmc/describe.hpp"
 #include "thmc/hydrate/properties.hpp"
+#include "thmc/math/lane.hpp"
 #include "thmc/math/vec3.hpp"
 
 namespace thmc {
@@ -21,22 +22,22 @@ enum class BondStatus : std::uint8_t { none = 0, intact = 1, broken = 2 };
 
 namespace detail {
 // The bond part's optional slices, empty when switched off (empty bases take no space).
-template <class Real, bool On> struct BondRolling { Vec3<Real> bond_rolling_moment; };
-template <class Real> struct BondRolling<Real, false> {};
-template <class Real, bool On> struct BondTwisting { Real bond_twisting_moment; };
-template <class Real> struct BondTwisting<Real, false> {};
-template <class Real, bool On> struct BondModulus { Real bond_youngs_modulus; };  // Pa, current E_b
-template <class Real> struct BondModulus<Real, false> {};
+template <class L, bool On> struct BondRolling { Vec3<L> bond_rolling_moment; };
+template <class L> struct BondRolling<L, false> {};
+template <class L, bool On> struct BondTwisting { L bond_twisting_moment; };
+template <class L> struct BondTwisting<L, false> {};
+template <class L, bool On> struct BondModulus { L bond_youngs_modulus; };  // Pa, current E_b
+template <class L> struct BondModulus<L, false> {};
 
-template <class Real>
+template <class L>
 struct BondCore {
-  BondProperties<Real> bond;
-  Real bond_normal_force;            ///< F_n,b (N), compression > 0
-  Vec3<Real> bond_shear_force;       ///< F_s,b on i (N)
-  std::int64_t breakage_step;        ///< step at which the bond broke (-1 once created and intact, 0 if never bonded)
-  BondStatus bond_status;
-  FailureSide failure_side;          ///< valid when broken
-  FailureTerm failure_term;          ///< valid when broken
+  BondProperties<L> bond;
+  L bond_normal_force;            ///< F_n,b (N), compression > 0
+  Vec3<L> bond_shear_force;       ///< F_s,b on i (N)
+  lane::code_t<L, std::int64_t> breakage_step;  ///< step at which the bond broke (-1 once created and intact, 0 if never bonded)
+  lane::code_t<L, BondStatus> bond_status;
+  lane::code_t<L, FailureSide> failure_side;    ///< valid when broken
+  lane::code_t<L, FailureTerm> failure_term;    ///< valid when broken
 };
 }  // namespace detail
 
@@ -54,81 +55,135 @@ struct HydrateBond {
   static constexpr bool has_twisting = Twisting;
   static constexpr bool has_environment_updates = EnvironmentUpdates;
 
-  struct State : detail::BondCore<Real>,
-                 detail::BondRolling<Real, Rolling>,
-                 detail::BondTwisting<Real, Twisting>,
-                 detail::BondModulus<Real, EnvironmentUpdates> {
-    template <class S, class V>
-    static void visit_fields(S& s, V& visit) {
-      const auto constant = [&](const char* name, const char* unit, const char* meaning, auto& v) {
-        visit(FieldInfo{name, unit, Mirror::keep, meaning}, v);
+  /// The bond's slice of the state over lane type L (Real: one contact; thmc/math/lane.hpp).
+  template <class L>
+  struct StateOf : detail::BondCore<L>,
+                   detail::BondRolling<L, Rolling>,
+                   detail::BondTwisting<L, Twisting>,
+                   detail::BondModulus<L, EnvironmentUpdates> {
+    template <class V, class... S>
+    static void visit_fields(V& visit, S&... s) {
+      const auto constant = [&](const char* name, const char* unit, const char* meaning, auto&... v) {
+        visit(FieldInfo{name, unit, Mirror::keep, meaning}, v...);
       };
-      constant("bond.normal_stiffness", "N/m", "K_nb", s.bond.normal_stiffness);
-      constant("bond.rolling_stiffness", "N m/rad", "K_rb", s.bond.rolling_stiffness);
-      constant("bond.tensile_resistance", "N", "R_nt = sigma_t A_b", s.bond.tensile_resistance);
-      constant("bond.compressive_resistance", "N", "R_nc = sigma_c A_b", s.bond.compressive_resistance);
-      constant("bond.bond_radius", "m", "R_b", s.bond.bond_radius);
-      constant("bond_normal_force", "N", "F_n,b, compression > 0", s.bond_normal_force);
-      visit(FieldInfo{"bond_shear_force", "N", Mirror::negate, "F_s,b on i"}, s.bond_shear_force);
-      constant("breakage_step", "", "step at which the bond broke (-1 while intact, 0 if never bonded)", s.breakage_step);
-      visit(FieldInfo{"bond_status", "", Mirror::keep, "0 none, 1 intact, 2 broken", 3}, s.bond_status);
+      constant("bond.normal_stiffness", "N/m", "K_nb", s.bond.normal_stiffness...);
+      constant("bond.rolling_stiffness", "N m/rad", "K_rb", s.bond.rolling_stiffness...);
+      constant("bond.tensile_resistance", "N", "R_nt = sigma_t A_b", s.bond.tensile_resistance...);
+      constant("bond.compressive_resistance", "N", "R_nc = sigma_c A_b", s.bond.compressive_resistance...);
+      constant("bond.bond_radius", "m", "R_b", s.bond.bond_radius...);
+      constant("bond_normal_force", "N", "F_n,b, compression > 0", s.bond_normal_force...);
+      visit(FieldInfo{"bond_shear_force", "N", Mirror::negate, "F_s,b on i"}, s.bond_shear_force...);
+      constant("breakage_step", "", "step at which the bond broke (-1 while intact, 0 if never bonded)",
+               s.breakage_step...);
+      visit(FieldInfo{"bond_status", "", Mirror::keep, "0 none, 1 intact, 2 broken", 3}, s.bond_status...);
       visit(FieldInfo{"failure_side", "", Mirror::keep, "0 tension, 1 compression (valid when broken)", 2},
-            s.failure_side);
+            s.failure_side...);
       visit(FieldInfo{"failure_term", "", Mirror::keep, "0 normal, 1 shear, 2 rolling, 3 twisting (valid when broken)", 4},
-            s.failure_term);
+            s.failure_term...);
       if constexpr (Rolling)
-        visit(FieldInfo{"bond_rolling_moment", "N m", Mirror::negate, "bond rolling moment on i"}, s.bond_rolling_moment);
+        visit(FieldInfo{"bond_rolling_moment", "N m", Mirror::negate, "bond rolling moment on i"},
+              s.bond_rolling_moment...);
       if constexpr (Twisting)
-        constant("bond_twisting_moment", "N m", "bond twisting moment about the normal", s.bond_twisting_moment);
+        constant("bond_twisting_moment", "N m", "bond twisting moment about the normal", s.bond_twisting_moment...);
       if constexpr (EnvironmentUpdates)
-        constant("bond_youngs_modulus", "Pa", "current E_b (scales the stiffness on updates)", s.bond_youngs_modulus);
+        constant("bond_youngs_modulus", "Pa", "current E_b (scales the stiffness on updates)",
+                 s.bond_youngs_modulus...);
     }
   };
+  using State = StateOf<Real>;
 
   THMC_HD static bool intact(const State& s) noexcept { return s.bond_status == BondStatus::intact; }
 
-  template <class Params>
-  THMC_HD static void step(const Params& params, const State& old, State& s, const ContactStep<Real>& c,
-                           ContactSums<Real>& sums) noexcept {
-    if (old.bond_status != BondStatus::intact) return;
-    const ContactFrame<Real>& f = c.frame;
-    const Real dt = c.dt;
-    const BondProperties<Real>& b = old.bond;
+  /// One step of the bond over lanes L: the springs of an intact bond, the envelope (eq. 5), and
+  /// failure in this step (mode recorded lane by lane: a rare event).
+  template <class Params, class L>
+  THMC_HD THMC_INLINE static void step(const Params& params, const StateOf<L>& old, StateOf<L>& s,
+                                       const ContactStep<L>& c, ContactSums<L>& sums) noexcept {
+    using R = lane::scalar_t<L>;
+    const auto intact = lane::equal<L>(old.bond_status, BondStatus::intact);
+    if (lane::none(intact)) return;
+    const ContactFrame<L>& f = c.frame;
+    const BondProperties<L>& b = old.bond;
     // K_tb / K_rb and K_sb / K_nb (Table 2): one division, 0.5 x is exact.
-    const Real twist_factor = unchecked::bond_twisting_stiffness(Real(1), params.bond_poisson_ratio);
-    const Real shear_factor = Real(0.5) * twist_factor;
+    const R twist_factor = unchecked::bond_twisting_stiffness(R(1), R(params.bond_poisson_ratio));
+    const R shear_factor = R(0.5) * twist_factor;
     // The normal spring advances by the closing of the gap since the last call, from the positions:
     // objective under any host integrator (section 11).
-    s.bond_normal_force = old.bond_normal_force + b.normal_stiffness * c.closing;
-    s.bond_shear_force = rotate_history(c.rotation, old.bond_shear_force) -
-                         f.tangential_velocity * (b.normal_stiffness * shear_factor * dt);
-    Real rolling2 = Real(0), twisting2 = Real(0);
+    const L normal_force = old.bond_normal_force + b.normal_stiffness * c.closing;
+    const Vec3<L> shear = rotate_history(c.rotation, old.bond_shear_force) -
+                          f.tangential_velocity * (b.normal_stiffness * L(shear_factor) * c.dt);
+    L rolling2 = L(0), twisting2 = L(0);
+    Vec3<L> rolling = lane::zero3<L>();
+    L twisting = L(0);
     if constexpr (Rolling) {
-      s.bond_rolling_moment =
-          rotate_history(c.rotation, old.bond_rolling_moment) - f.rolling_rate * (b.rolling_stiffness * dt);
-      rolling2 = dot(s.bond_rolling_moment, s.bond_rolling_moment);
+      rolling = rotate_history(c.rotation, old.bond_rolling_moment) - f.rolling_rate * (b.rolling_stiffness * c.dt);
+      rolling2 = dot(rolling, rolling);
     }
     if constexpr (Twisting) {
-      s.bond_twisting_moment = old.bond_twisting_moment - b.rolling_stiffness * twist_factor * f.twisting_rate * dt;
-      twisting2 = s.bond_twisting_moment * s.bond_twisting_moment;
+      twisting = old.bond_twisting_moment - b.rolling_stiffness * L(twist_factor) * f.twisting_rate * c.dt;
+      twisting2 = twisting * twisting;
     }
-    const Real shear2 = dot(s.bond_shear_force, s.bond_shear_force);
-    const BondResistances<Real> rb{b.tensile_resistance, b.compressive_resistance, b.bond_radius};
-    if (unchecked::is_broken_squared(s.bond_normal_force, shear2, rolling2, twisting2, rb)) {
-      // The bond fails in this step: record how, then drop its part (no debris, no re-forming).
-      const EnvelopeResult<Real> e =
-          unchecked::envelope_check_squared(s.bond_normal_force, shear2, rolling2, twisting2, rb);
-      s.bond_status = BondStatus::broken;
-      s.breakage_step = c.step_index;
-      s.failure_side = e.side;
-      s.failure_term = e.dominant;
-      clear_history(s);
+    const L shear2 = dot(shear, shear);
+    const BondResistances<L> rb{b.tensile_resistance, b.compressive_resistance, b.bond_radius};
+    const auto broken = unchecked::is_broken_squared(normal_force, shear2, rolling2, twisting2, rb);
+    const auto holding = intact && !broken;
+    if (lane::all(holding)) {  // the common case: no selects
+      s.bond_normal_force = normal_force;
+      s.bond_shear_force = shear;
+      if constexpr (Rolling) s.bond_rolling_moment = rolling;
+      if constexpr (Twisting) s.bond_twisting_moment = twisting;
+      sums.bond_force_i = f.normal * (-normal_force) + shear;
+      sums.shear_i += shear;
+      if constexpr (Rolling) sums.moment_i += rolling;
+      if constexpr (Twisting) sums.moment_i += f.normal * twisting;
       return;
     }
-    sums.bond_force_i = f.normal * (-s.bond_normal_force) + s.bond_shear_force;
-    sums.shear_i += s.bond_shear_force;
-    if constexpr (Rolling) sums.moment_i += s.bond_rolling_moment;
-    if constexpr (Twisting) sums.moment_i += f.normal * s.bond_twisting_moment;
+    sums = masked_step(old, s, f.normal, c.step_index, intact, broken, normal_force, shear, rolling, twisting, shear2,
+                       rolling2, twisting2, sums);
+  }
+
+  /// The rest of step() for a block in which some lane does not hold (a bond breaking, or lanes
+  /// without an intact bond): holding lanes take the new values; breaking lanes drop the bond's
+  /// part (no debris, no re-forming) and record how it failed; the others are unchanged.
+  /// (Arguments by value: nothing of the inlined step has to live in memory for this path.)
+  template <class L, class M>
+  THMC_HD static ContactSums<L> masked_step(const StateOf<L>& old, StateOf<L>& s, const Vec3<L> normal,
+                                                         const std::int64_t step_index, const M intact, const M broken,
+                                                         const L normal_force, const Vec3<L> shear,
+                                                         const Vec3<L> rolling, const L twisting, const L shear2,
+                                                         const L rolling2, const L twisting2,
+                                                         ContactSums<L> sums) noexcept {
+    using R = lane::scalar_t<L>;
+    const BondResistances<L> rb{old.bond.tensile_resistance, old.bond.compressive_resistance, old.bond.bond_radius};
+    const auto holding = intact && !broken;
+    const auto breaking = intact && broken;
+    const Vec3<L> zero = lane::zero3<L>();
+    s.bond_normal_force = lane::select(holding, normal_force, lane::select(breaking, L(0), old.bond_normal_force));
+    s.bond_shear_force = lane::select(holding, shear, lane::select(breaking, zero, old.bond_shear_force));
+    if constexpr (Rolling)
+      s.bond_rolling_moment =
+          lane::select(holding, rolling, lane::select(breaking, zero, old.bond_rolling_moment));
+    if constexpr (Twisting)
+      s.bond_twisting_moment =
+          lane::select(holding, twisting, lane::select(breaking, L(0), old.bond_twisting_moment));
+    sums.bond_force_i = lane::select(holding, normal * (-normal_force) + shear, sums.bond_force_i);
+    sums.shear_i = lane::select(holding, sums.shear_i + shear, sums.shear_i);
+    if constexpr (Rolling) sums.moment_i = lane::select(holding, sums.moment_i + rolling, sums.moment_i);
+    if constexpr (Twisting)
+      sums.moment_i = lane::select(holding, sums.moment_i + normal * twisting, sums.moment_i);
+    sums.broke = breaking;
+    // The failure in this step: record side, dominant term and step.
+    lane::for_each_lane(breaking, [&](std::size_t l) {
+      const BondResistances<R> res{lane::get(rb.tensile, l), lane::get(rb.compressive, l),
+                                   lane::get(rb.bond_radius, l)};
+      const EnvelopeResult<R> e = unchecked::envelope_check_squared(
+          lane::get(normal_force, l), lane::get(shear2, l), lane::get(rolling2, l), lane::get(twisting2, l), res);
+      lane::code_at<L>(s.bond_status, l) = BondStatus::broken;
+      lane::code_at<L>(s.breakage_step, l) = step_index;
+      lane::code_at<L>(s.failure_side, l) = e.side;
+      lane::code_at<L>(s.failure_term, l) = e.dominant;
+    });
+    return sums;
   }
 
   template <class Params>
@@ -148,34 +203,35 @@ struct HydrateBond {
     s.breakage_step = -1;
     s.failure_side = FailureSide{};
     s.failure_term = FailureTerm{};
-    clear_history(s);
-    if constexpr (EnvironmentUpdates) s.bond_youngs_modulus = youngs_modulus;
-    (void)youngs_modulus;
-  }
-
-  /// Follows new hydrate properties: stiffnesses scale with E_b (geometry unchanged), resistances
-  /// become sigma A_b (eqs. 6a,b). Forces carry over.
-  THMC_HD static void follow_environment(State& s, const HydrateProperties<Real>& hydrate) noexcept {
-    if constexpr (EnvironmentUpdates) {
-      if (s.bond_status != BondStatus::none && s.bond_youngs_modulus > Real(0)) {
-        const Real scale = hydrate.youngs_modulus / s.bond_youngs_modulus;
-        s.bond.normal_stiffness *= scale;
-        s.bond.rolling_stiffness *= scale;
-      }
-      s.bond_youngs_modulus = hydrate.youngs_modulus;
-      const BondResistances<Real> r = unchecked::bond_resistances(
-          hydrate.tensile_strength, hydrate.compressive_strength, s.bond.bond_radius);  // eqs. 6a,b
-      s.bond.tensile_resistance = r.tensile;
-      s.bond.compressive_resistance = r.compressive;
-    }
-  }
-
- private:
-  THMC_HD static void clear_history(State& s) noexcept {
     s.bond_normal_force = Real(0);
     s.bond_shear_force = Vec3<Real>{};
     if constexpr (Rolling) s.bond_rolling_moment = Vec3<Real>{};
     if constexpr (Twisting) s.bond_twisting_moment = Real(0);
+    if constexpr (EnvironmentUpdates) s.bond_youngs_modulus = youngs_modulus;
+    (void)youngs_modulus;
+  }
+
+  /// Follows new hydrate properties over lanes L: stiffnesses scale with E_b (geometry
+  /// unchanged), resistances become sigma A_b (eqs. 6a,b). Forces carry over.
+  template <class L>
+  THMC_HD static void follow_environment(StateOf<L>& s, const HydrateProperties<lane::scalar_t<L>>& hydrate) noexcept {
+    if constexpr (EnvironmentUpdates) {
+      const L youngs_modulus(hydrate.youngs_modulus);
+      const auto rescale = !lane::equal<L>(s.bond_status, BondStatus::none) && s.bond_youngs_modulus > L(0);
+      if (lane::any(rescale)) {
+        const L scale = youngs_modulus / s.bond_youngs_modulus;
+        s.bond.normal_stiffness = lane::select(rescale, s.bond.normal_stiffness * scale, s.bond.normal_stiffness);
+        s.bond.rolling_stiffness = lane::select(rescale, s.bond.rolling_stiffness * scale, s.bond.rolling_stiffness);
+      }
+      s.bond_youngs_modulus = youngs_modulus;
+      const BondResistances<L> r = unchecked::bond_resistances(
+          L(hydrate.tensile_strength), L(hydrate.compressive_strength), s.bond.bond_radius);  // eqs. 6a,b
+      s.bond.tensile_resistance = r.tensile;
+      s.bond.compressive_resistance = r.compressive;
+    } else {
+      (void)s;
+      (void)hydrate;
+    }
   }
 };
 

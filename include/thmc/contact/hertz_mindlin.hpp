@@ -73,37 +73,41 @@ THMC_HD inline Real mindlin_effective_shear_modulus(Real youngs_modulus, Real po
   return youngs_modulus / (Real(4) * (Real(2) - poisson_ratio) * (Real(1) + poisson_ratio));
 }
 
-/// The contact at overlap delta > 0 (m) between radii r_i, r_j (m).
-template <class Real>
-THMC_HD inline HertzMindlinContact<Real> hertz_mindlin_contact(const HertzMindlinParameters<Real>& p, Real radius_i,
-                                                               Real radius_j, Real overlap) noexcept {
-  const Real R = radius_i * radius_j / (radius_i + radius_j);  // R*
-  const Real a = std::sqrt(R * overlap);                        // contact radius
+/// The contact at overlap delta > 0 (m) between radii r_i, r_j (m). (L: Real, or a SIMD pack of
+/// W contacts, thmc/math/lane.hpp.)
+template <class L>
+THMC_HD THMC_INLINE HertzMindlinContact<L> hertz_mindlin_contact(const HertzMindlinParameters<lane::scalar_t<L>>& p,
+                                                            const L& radius_i, const L& radius_j,
+                                                            const L& overlap) noexcept {
+  using Real = lane::scalar_t<L>;
+  const L R = radius_i * radius_j / (radius_i + radius_j);  // R*
+  const L a = lane::sqrt(R * overlap);                       // contact radius
   const Real E = hertz_effective_modulus(p.youngs_modulus, p.poisson_ratio);
   const Real G = mindlin_effective_shear_modulus(p.youngs_modulus, p.poisson_ratio);
-  const Real kn = Real(2) * E * a;
-  const Real kt = Real(8) * G * a;
-  const Real Rc = p.rolling_coefficient * Real(2) * R;
-  return {kn * overlap * (Real(2) / Real(3)), {kn, kt, Real(0.25) * kn * Rc * Rc, Real(0.5) * kt * Rc * Rc, Rc}};
+  const L kn = L(Real(2) * E) * a;
+  const L kt = L(Real(8) * G) * a;
+  const L Rc = L(p.rolling_coefficient * Real(2)) * R;
+  return {kn * overlap * L(Real(2) / Real(3)), {kn, kt, L(Real(0.25)) * kn * Rc * Rc, L(Real(0.5)) * kt * Rc * Rc, Rc}};
 }
 
 /// The particle part with Hertz normal and Mindlin (no-slip) tangential springs.
 template <class Real, bool Rolling = true, bool Twisting = true>
 struct HertzMindlinParticle {
   using Parameters = HertzMindlinParameters<Real>;
-  using State = detail::ParticleSlice<Real, Rolling, Twisting>;
+  template <class L>
+  using StateOf = detail::ParticleSlice<L, Rolling, Twisting>;
+  using State = StateOf<Real>;
   static constexpr bool has_rolling = Rolling;
   static constexpr bool has_twisting = Twisting;
 
-  template <class Params>
-  THMC_HD static void step(const Params& params, const State& old, State& s, const ContactStep<Real>& c,
-                           ContactSums<Real>& sums) noexcept {
-    if (c.frame.gap < Real(0)) {
-      const HertzMindlinContact<Real> h = hertz_mindlin_contact(params.particle, c.radius_i, c.radius_j, -c.frame.gap);
-      detail::step_particle_sliders(params.particle, old, s, c, h.normal_force, h.stiffness, sums);
-    } else {
-      detail::reset_particle_sliders(s);
-    }
+  template <class Params, class L>
+  THMC_HD THMC_INLINE static void step(const Params& params, const StateOf<L>& old, StateOf<L>& s, const ContactStep<L>& c,
+                           ContactSums<L>& sums) noexcept {
+    const auto touching = c.frame.gap < L(0);
+    if (lane::none(touching)) return detail::reset_particle_sliders(s);
+    // (The lanes apart take the root of a negative overlap: NaN, dropped by the sliders' selects.)
+    const HertzMindlinContact<L> h = hertz_mindlin_contact(params.particle, c.radius_i, c.radius_j, -c.frame.gap);
+    detail::step_particle_sliders(params.particle, old, s, c, h.normal_force, h.stiffness, touching, sums);
   }
 
   template <class Params>

@@ -6,11 +6,13 @@
 
 #include "thmc/config.hpp"
 #include "thmc/describe.hpp"
+#include "thmc/math/lane.hpp"
 #include "thmc/math/vec3.hpp"
 
 namespace thmc {
 
 /// Positions (m), velocities (m/s), angular velocities (rad/s) and radii (m) of spheres i and j.
+/// (Real: one pair; a SIMD pack: one pair per lane, thmc/math/lane.hpp. So for every struct here.)
 template <class Real>
 struct PairKinematics {
   Vec3<Real> position_i, position_j;
@@ -18,16 +20,16 @@ struct PairKinematics {
   Vec3<Real> angular_velocity_i, angular_velocity_j;
   Real radius_i, radius_j;
 
-  template <class S, class V>
-  static void visit_fields(S& k, V& visit) {
-    visit(FieldInfo{"position_i", "m", Mirror::keep, "centre of sphere i"}, k.position_i);
-    visit(FieldInfo{"position_j", "m", Mirror::keep, "centre of sphere j"}, k.position_j);
-    visit(FieldInfo{"velocity_i", "m/s", Mirror::keep, "velocity of sphere i"}, k.velocity_i);
-    visit(FieldInfo{"velocity_j", "m/s", Mirror::keep, "velocity of sphere j"}, k.velocity_j);
-    visit(FieldInfo{"angular_velocity_i", "rad/s", Mirror::keep, "angular velocity of sphere i"}, k.angular_velocity_i);
-    visit(FieldInfo{"angular_velocity_j", "rad/s", Mirror::keep, "angular velocity of sphere j"}, k.angular_velocity_j);
-    visit(FieldInfo{"radius_i", "m", Mirror::keep, "radius of sphere i"}, k.radius_i);
-    visit(FieldInfo{"radius_j", "m", Mirror::keep, "radius of sphere j"}, k.radius_j);
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... k) {
+    visit(FieldInfo{"position_i", "m", Mirror::keep, "centre of sphere i"}, k.position_i...);
+    visit(FieldInfo{"position_j", "m", Mirror::keep, "centre of sphere j"}, k.position_j...);
+    visit(FieldInfo{"velocity_i", "m/s", Mirror::keep, "velocity of sphere i"}, k.velocity_i...);
+    visit(FieldInfo{"velocity_j", "m/s", Mirror::keep, "velocity of sphere j"}, k.velocity_j...);
+    visit(FieldInfo{"angular_velocity_i", "rad/s", Mirror::keep, "angular velocity of sphere i"}, k.angular_velocity_i...);
+    visit(FieldInfo{"angular_velocity_j", "rad/s", Mirror::keep, "angular velocity of sphere j"}, k.angular_velocity_j...);
+    visit(FieldInfo{"radius_i", "m", Mirror::keep, "radius of sphere i"}, k.radius_i...);
+    visit(FieldInfo{"radius_j", "m", Mirror::keep, "radius of sphere j"}, k.radius_j...);
   }
 };
 
@@ -50,31 +52,33 @@ struct ContactFrame {
 /// Builds the contact frame. For coincident centres (distance below the smallest normal number,
 /// where the normal is undefined) the normal is `fallback_normal` (the contact's previous normal),
 /// or +z when that is zero: finite forces, never NaN (docs/physics.md section 11).
-template <class Real>
-THMC_HD inline ContactFrame<Real> contact_frame(const PairKinematics<Real>& k,
-                                                const Vec3<Real>& fallback_normal = Vec3<Real>{}) noexcept {
-  ContactFrame<Real> f;
-  const Vec3<Real> d = k.position_j - k.position_i;
-  f.distance = norm(d);
-  if (f.distance >= std::numeric_limits<Real>::min()) {
-    f.normal = d * (Real(1) / f.distance);
+template <class L>
+THMC_HD THMC_INLINE ContactFrame<L> contact_frame(const PairKinematics<L>& k,
+                                             const Vec3<L>& fallback_normal = lane::zero3<L>()) noexcept {
+  using Real = lane::scalar_t<L>;
+  ContactFrame<L> f;
+  const Vec3<L> d = k.position_j - k.position_i;
+  f.distance = lane::sqrt(dot(d, d));
+  const auto resolved = f.distance >= L(std::numeric_limits<Real>::min());
+  if (lane::all(resolved)) {
+    f.normal = d * (L(1) / f.distance);
   } else {
-    const bool have_fallback = dot(fallback_normal, fallback_normal) > Real(0);
-    f.normal = have_fallback ? fallback_normal : Vec3<Real>{Real(0), Real(0), Real(1)};
+    const auto have_fallback = dot(fallback_normal, fallback_normal) > L(0);
+    const Vec3<L> unresolved = lane::select(have_fallback, fallback_normal, Vec3<L>{L(0), L(0), L(1)});
+    f.normal = lane::select(resolved, d * (L(1) / f.distance), unresolved);
   }
   f.gap = f.distance - (k.radius_i + k.radius_j);  // symmetric in i <-> j, bit for bit
-  f.lever_i = k.radius_i + f.gap / 2;
-  f.lever_j = k.radius_j + f.gap / 2;
-  const Vec3<Real>& n = f.normal;
-  const Vec3<Real> dv = k.velocity_i - k.velocity_j;
-  const Vec3<Real> v_rel =
-      dv + cross(k.angular_velocity_i * f.lever_i + k.angular_velocity_j * f.lever_j, n);
+  f.lever_i = k.radius_i + f.gap * L(Real(0.5));
+  f.lever_j = k.radius_j + f.gap * L(Real(0.5));
+  const Vec3<L>& n = f.normal;
+  const Vec3<L> dv = k.velocity_i - k.velocity_j;
+  const Vec3<L> v_rel = dv + cross(k.angular_velocity_i * f.lever_i + k.angular_velocity_j * f.lever_j, n);
   f.approach_rate = dot(dv, n);
   f.tangential_velocity = v_rel - n * dot(v_rel, n);
-  const Vec3<Real> w_rel = k.angular_velocity_i - k.angular_velocity_j;
+  const Vec3<L> w_rel = k.angular_velocity_i - k.angular_velocity_j;
   f.twisting_rate = dot(w_rel, n);
   f.rolling_rate = w_rel - n * f.twisting_rate;
-  f.mean_angular_velocity = (k.angular_velocity_i + k.angular_velocity_j) * Real(0.5);
+  f.mean_angular_velocity = (k.angular_velocity_i + k.angular_velocity_j) * L(Real(0.5));
   f.mean_spin = dot(f.mean_angular_velocity, n);
   return f;
 }
@@ -92,28 +96,49 @@ struct HistoryRotation {
   Real sin_spin;          ///< sin(spin angle)
 };
 
-template <class Real>
-THMC_HD inline HistoryRotation<Real> history_rotation(const Vec3<Real>& old_normal, const ContactFrame<Real>& f,
-                                                      Real dt) noexcept {
-  HistoryRotation<Real> r;
+namespace detail {
+// cos a - 1 and sin a from std::sin in the lanes of `large` (the rare spin angles above 1e-3 rad);
+// by value, so nothing of the inlined step has to live in memory for it.
+template <class L>
+struct SpinTerms {
+  L cos_minus_1, sin_spin;
+};
+template <class L, class M>
+THMC_HD THMC_NOINLINE SpinTerms<L> exact_spin(SpinTerms<L> t, const L angle, const M large) noexcept {
+  using Real = lane::scalar_t<L>;
+  lane::for_each_lane(large, [&](std::size_t l) {
+    const Real al = lane::get(angle, l);
+    const Real h = std::sin(al / 2);
+    lane::set(t.cos_minus_1, l, Real(-2) * h * h);
+    lane::set(t.sin_spin, l, std::sin(al));
+  });
+  return t;
+}
+}  // namespace detail
+
+template <class L>
+THMC_HD THMC_INLINE HistoryRotation<L> history_rotation(const Vec3<L>& old_normal, const ContactFrame<L>& f,
+                                                   const L& dt) noexcept {
+  using Real = lane::scalar_t<L>;
+  HistoryRotation<L> r;
   r.normal_sum = old_normal + f.normal;
   // 1 + a.b vanishes for a normal reversed within the step, where the smallest rotation is
   // undefined: then the history vectors are kept as they are (tangent to a and to b = -a).
-  const Real one_plus_cos = Real(1) + dot(old_normal, f.normal);
-  const bool reversed = !(one_plus_cos > Real(64) * std::numeric_limits<Real>::epsilon());
-  r.tilt_scale = reversed ? Real(0) : Real(1) / one_plus_cos;
+  const L one_plus_cos = L(1) + dot(old_normal, f.normal);
+  const auto reversed = !(one_plus_cos > L(Real(64) * std::numeric_limits<Real>::epsilon()));
+  r.tilt_scale = lane::select(reversed, L(0), L(1) / one_plus_cos);
   r.normal = f.normal;
   // cos a - 1 = -2 sin^2(a/2) and sin a; Taylor series for the small angles of a DEM step
-  // (truncation below 1e-20 for |a| < 1e-3 rad).
-  const Real angle = f.mean_spin * dt;
-  const Real a2 = angle * angle;
-  if (a2 < Real(1e-6)) {
-    r.cos_minus_1 = -a2 * (Real(0.5) - a2 / 24);
-    r.sin_spin = angle * (Real(1) - a2 / 6 + a2 * a2 / 120);
-  } else {
-    const Real h = std::sin(angle / 2);
-    r.cos_minus_1 = Real(-2) * h * h;
-    r.sin_spin = std::sin(angle);
+  // (truncation below 1e-20 for |a| < 1e-3 rad), std::sin lane by lane beyond.
+  const L angle = f.mean_spin * dt;
+  const L a2 = angle * angle;
+  const auto small = a2 < L(Real(1e-6));
+  r.cos_minus_1 = -a2 * (L(Real(0.5)) - a2 / L(24));
+  r.sin_spin = angle * (L(1) - a2 / L(6) + a2 * a2 / L(120));
+  if (!lane::all(small)) {
+    const detail::SpinTerms<L> t = detail::exact_spin(detail::SpinTerms<L>{r.cos_minus_1, r.sin_spin}, angle, !small);
+    r.cos_minus_1 = t.cos_minus_1;
+    r.sin_spin = t.sin_spin;
   }
   return r;
 }
@@ -124,8 +149,8 @@ THMC_HD inline HistoryRotation<Real> history_rotation(const Vec3<Real>& old_norm
 /// a small update to v, so rounding does not bias the magnitude step after step. No projection is
 /// needed: for v = v_t + e a the first stage leaves no component along b (b . (a + b) = 1 + a.b),
 /// so a rounding-level normal component never accumulates.
-template <class Real>
-THMC_HD inline Vec3<Real> rotate_history(const HistoryRotation<Real>& r, Vec3<Real> v) noexcept {
+template <class L>
+THMC_HD THMC_INLINE Vec3<L> rotate_history(const HistoryRotation<L>& r, Vec3<L> v) noexcept {
   v -= r.normal_sum * (dot(r.normal, v) * r.tilt_scale);
   return v + v * r.cos_minus_1 + cross(r.normal, v) * r.sin_spin;
 }
@@ -139,24 +164,28 @@ THMC_HD inline Vec3<Real> rotate_history(const HistoryRotation<Real>& r, Vec3<Re
 /// shear spring by about half the turn per step: a non-conservative coupling that pumps energy
 /// into a spinning bonded pair (docs/physics.md section 11). `closing` is the last gap minus the
 /// current one (m). With a == b and closing == 0 the rates are those of f, up to rounding.
-template <class Real>
-THMC_HD inline ContactFrame<Real> mid_step_rates(const ContactFrame<Real>& f, const HistoryRotation<Real>& r,
-                                                 Real closing) noexcept {
+template <class L>
+THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, const HistoryRotation<L>& r,
+                                              const L& closing) noexcept {
   // For a vector x = x_t + x_n b (x_t tangential to b), the part tangential to m, without its
   // component along b, is x_t - q e with e = a - (a.b) b and q = (a . x_t) / (2 (1 + a.b)) + x_n / 2
   // (docs/physics.md section 11); h = 1 / (2 (1 + a.b)).
-  ContactFrame<Real> m = f;
-  const Vec3<Real>& b = f.normal;
-  const Vec3<Real> a = r.normal_sum - b;
-  const Real h = Real(0.5) * r.tilt_scale;
-  const Vec3<Real> e = a - b * dot(a, b);
+  using Real = lane::scalar_t<L>;
+  ContactFrame<L> m = f;
+  const Vec3<L>& b = f.normal;
+  const Vec3<L> a = r.normal_sum - b;
+  const L h = L(Real(0.5)) * r.tilt_scale;
+  const Vec3<L> e = a - b * dot(a, b);
   // Slip with both levers moved to the mid-step gap (each by closing / 4).
-  const Vec3<Real> slip = f.tangential_velocity + cross(f.mean_angular_velocity, b) * (Real(0.5) * closing);
-  const Real a_roll = dot(a, f.rolling_rate);
-  m.tangential_velocity = slip - e * (dot(a, slip) * h + Real(0.5) * f.approach_rate);
-  m.rolling_rate = f.rolling_rate - e * (a_roll * h + Real(0.5) * f.twisting_rate);
+  const Vec3<L> slip = f.tangential_velocity + cross(f.mean_angular_velocity, b) * (L(Real(0.5)) * closing);
+  const L a_roll = dot(a, f.rolling_rate);
+  m.tangential_velocity = slip - e * (dot(a, slip) * h + L(Real(0.5)) * f.approach_rate);
+  m.rolling_rate = f.rolling_rate - e * (a_roll * h + L(Real(0.5)) * f.twisting_rate);
   // Along m: (a + b) . w / |a + b|, |a + b| = 1 / sqrt(h); along b for a reversed normal (h = 0).
-  m.twisting_rate = h > Real(0) ? (a_roll + f.twisting_rate / r.tilt_scale) * std::sqrt(h) : f.twisting_rate;
+  const auto tilted = h > L(0);
+  m.twisting_rate = lane::all(tilted) ? (a_roll + f.twisting_rate / r.tilt_scale) * lane::sqrt(h)
+                                      : lane::select(tilted, (a_roll + f.twisting_rate / r.tilt_scale) * lane::sqrt(h),
+                                                     f.twisting_rate);
   return m;
 }
 

@@ -28,37 +28,49 @@
 #include "thmc/contact/timestep.hpp"
 #include "thmc/describe.hpp"
 #include "thmc/error.hpp"
+#include "thmc/math/lane.hpp"
 #include "thmc/math/vec3.hpp"
 
 namespace thmc {
 
-/// Forces and torques of one contact. The force on j is -force_i.
+/// Forces and torques of one contact (Real; or of W contacts, one per lane of a SIMD pack). The
+/// force on j is -force_i.
 template <class Real>
 struct ContactForces {
   Vec3<Real> force_i;       ///< total force on i (N)
   Vec3<Real> bond_force_i;  ///< bond part of force_i (N), for the bond/grain stress split (eq. 25)
   Vec3<Real> torque_i;      ///< total torque on i (N m)
   Vec3<Real> torque_j;      ///< total torque on j (N m)
+
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... f) {
+    visit(FieldInfo{"force_i", "N", Mirror::negate, "total force on i"}, f.force_i...);
+    visit(FieldInfo{"bond_force_i", "N", Mirror::negate, "bond part of force_i"}, f.bond_force_i...);
+    visit(FieldInfo{"torque_i", "N m", Mirror::keep, "total torque on i"}, f.torque_i...);
+    visit(FieldInfo{"torque_j", "N m", Mirror::keep, "total torque on j"}, f.torque_j...);
+  }
 };
 
-/// What the law computes once per step and hands to every part.
-template <class Real>
+/// What the law computes once per step and hands to every part; L is the lane type
+/// (thmc/math/lane.hpp): Real for one contact, a SIMD pack for W.
+template <class L>
 struct ContactStep {
-  const ContactFrame<Real>& frame;        ///< current frame and relative motion
-  const HistoryRotation<Real>& rotation;  ///< carries tangential history from the previous frame
-  Real radius_i, radius_j;         ///< m
-  Real dt;                         ///< s since the previous call for this contact
-  std::int64_t step_index;         ///< recorded as the breakage step
-  Real closing;                    ///< gap at the last call - gap now (m): > 0 when closing; 0 at the first call
+  const ContactFrame<L>& frame;        ///< current frame and relative motion
+  const HistoryRotation<L>& rotation;  ///< carries tangential history from the previous frame
+  L radius_i, radius_j;         ///< m
+  L dt;                         ///< s since the previous call for this contact
+  std::int64_t step_index;      ///< recorded as the breakage step
+  L closing;                    ///< gap at the last call - gap now (m): > 0 when closing; 0 at the first call
 };
 
 /// Running sums of the parts' contributions, in the order the parts add them.
-template <class Real>
+template <class L>
 struct ContactSums {
-  Vec3<Real> particle_force_i{};  ///< the particle part's force on i (N)
-  Vec3<Real> bond_force_i{};      ///< the bond part's force on i (N)
-  Vec3<Real> shear_i{};       ///< shear forces on i acting at the contact point (N): they turn both spheres
-  Vec3<Real> moment_i{};      ///< rolling and twisting moments on i (N m); j receives their opposites
+  Vec3<L> particle_force_i = lane::zero3<L>();  ///< the particle part's force on i (N)
+  Vec3<L> bond_force_i = lane::zero3<L>();      ///< the bond part's force on i (N)
+  Vec3<L> shear_i = lane::zero3<L>();   ///< shear forces on i acting at the contact point (N): they turn both spheres
+  Vec3<L> moment_i = lane::zero3<L>();  ///< rolling and twisting moments on i (N m); j receives their opposites
+  lane::mask_t<L> broke = lane::mask_t<L>(false);  ///< the lanes whose bond broke in this step
 };
 
 /// Run-constant parameters of a composed law: the particle part's, and the bond's Poisson ratio
@@ -87,21 +99,27 @@ void validate(const ContactParametersOf<Real, ParticleParams>& p) {
   validate_table(p);
 }
 
+namespace detail {
+struct NoBondSlice {
+  template <class V, class... S>
+  static void visit_fields(V&, S&...) {}
+};
+}  // namespace detail
+
 /// The part for a contact without cement: stores and computes nothing.
 template <class Real>
 struct NoBond {
-  struct State {
-    template <class S, class V>
-    static void visit_fields(S&, V&) {}
-  };
+  template <class L>
+  using StateOf = detail::NoBondSlice;
+  using State = StateOf<Real>;
   struct Properties {};
   struct Environment {};
   static constexpr bool is_bond = false;
   static constexpr bool has_environment_updates = false;
   static constexpr bool has_rolling = false;
   static constexpr bool has_twisting = false;
-  template <class Params>
-  THMC_HD static void step(const Params&, const State&, State&, const ContactStep<Real>&, ContactSums<Real>&) noexcept {}
+  template <class Params, class S, class L>
+  THMC_HD static void step(const Params&, const S&, S&, const ContactStep<L>&, ContactSums<L>&) noexcept {}
   template <class Params>
   THMC_HD static void add_stiffness(const Params&, const State&, ContactStiffness<Real>&) noexcept {}
   THMC_HD static bool intact(const State&) noexcept { return false; }
@@ -109,10 +127,10 @@ struct NoBond {
 
 namespace detail {
 /// The stored frame of a contact: the normal and the surface gap at the last step.
-template <class Real>
+template <class L>
 struct FrameState {
-  Vec3<Real> normal;  ///< contact normal at the last step (zero before the first)
-  Real gap;           ///< surface gap at the last step (m)
+  Vec3<L> normal;  ///< contact normal at the last step (zero before the first)
+  L gap;           ///< surface gap at the last step (m)
 };
 }  // namespace detail
 
