@@ -71,7 +71,7 @@ else()
 endif()
 
 # Invalid compile-time configurations must fail to build with a readable message.
-foreach(case environment_without_bond integer_real)
+foreach(case environment_without_bond integer_real part_without_state damping_without_masses)
   add_executable(thmc_compile_fail_${case} EXCLUDE_FROM_ALL compile_fail/${case}.cpp)
   target_link_libraries(thmc_compile_fail_${case} PRIVATE thmc::thmc)
   add_test(NAME compile_fail_${case}
@@ -81,3 +81,7 @@ set_tests_properties(compile_fail_environment_without_bond PROPERTIES
   PASS_REGULAR_EXPRESSION "feature::environment_updates needs feature::bond")
 set_tests_properties(compile_fail_integer_real PROPERTIES
   PASS_REGULAR_EXPRESSION "Real must be a floating-point type")
+set_tests_properties(compile_fail_part_without_state PROPERTIES
+  PASS_REGULAR_EXPRESSION "the particle part needs `template <class L> using StateOf`")
+set_tests_properties(compile_fail_damping_without_masses PROPERTIES
+  PASS_REGULAR_EXPRESSION "a law with damping needs the masses")

@@ -49,6 +49,7 @@ struct LawBatch {
   static constexpr bool has_twisting = Law::has_twisting;
   static constexpr bool has_bond = Law::has_bond;
   static constexpr bool has_environment_updates = Law::has_environment_updates;
+  static constexpr bool has_damping = Law::has_damping;
   static constexpr std::size_t width = simd::width<Real, Abi>;
   static_assert(width <= 64, "thmc::batch::LawBatch: at most 64 lanes (breakage lane bits)");
   using V = simd::pack<Real, Abi>;  ///< one Real per lane
@@ -96,16 +97,22 @@ struct LawBatch {
     for (std::size_t l = 0; l < count; ++l) forces[l] = get_lane(f, l);
   }
 
-  /// Law::update for n contacts of an AoS array, in blocks of W and a masked remainder.
+  /// Law::update for n contacts of an AoS array, in blocks of W and a masked remainder (with
+  /// damping, `masses` holds each pair's masses).
   static void update(const Parameters& params, State* states, const PairKinematics<Real>* kinematics, std::size_t n,
-                     Real dt, std::int64_t step_index, ContactForces<Real>* forces) noexcept {
+                     Real dt, std::int64_t step_index, ContactForces<Real>* forces,
+                     const PairMass<Real>* masses = nullptr) noexcept {
+    THMC_ASSERT(!has_damping || masses);
     StateBlock s;
     KinematicsBlock k;
     ForcesBlock f;
     for (std::size_t first = 0; first < n; first += width) {
       const std::size_t count = std::min(width, n - first);
       load(s, k, states + first, kinematics + first, count);
-      update(params, s, k, dt, step_index, f);
+      V mass(Real(0));
+      if constexpr (has_damping)
+        mass = V([&](auto l) { return Law::effective_mass(masses[first + (l < count ? std::size_t(l) : 0)]); });
+      update(params, s, k, mass, dt, step_index, f);
       store(s, states + first, count);
       store(f, forces + first, count);
     }
@@ -116,9 +123,15 @@ struct LawBatch {
   /// Returns the lanes whose bond broke in this step (bit l for lane l).
   static std::uint64_t update(const Parameters& params, StateBlock& s, const KinematicsBlock& k, Real dt,
                               std::int64_t step_index, ForcesBlock& out) noexcept {
+    static_assert(!has_damping, "thmc::batch::LawBatch: a law with damping needs the pairs' effective masses");
+    return update(params, s, k, V(Real(0)), dt, step_index, out);
+  }
+  /// The same with each lane's effective mass m* (kg), which the damping part needs.
+  static std::uint64_t update(const Parameters& params, StateBlock& s, const KinematicsBlock& k,
+                              const V& effective_mass, Real dt, std::int64_t step_index, ForcesBlock& out) noexcept {
     simd::mask<Real, Abi> broke(false);
     Law::template advance<V>(params, s, contact_frame(k, s.normal), k.radius_i, k.radius_j, V(dt), step_index, s, out,
-                             &broke);
+                             effective_mass, &broke);
     return simd::bits(broke);
   }
 
@@ -127,12 +140,14 @@ struct LawBatch {
     Law::template follow_environment<V>(s, hydrate);
   }
 
-  /// The spheres' arrays of a host (indexed by the contacts' sphere indices).
+  /// The spheres' arrays of a host (indexed by the contacts' sphere indices); the masses only
+  /// for a law with damping.
   struct Spheres {
     const Vec3<Real>* position;
     const Vec3<Real>* velocity;
     const Vec3<Real>* angular_velocity;
     const Real* radius;
+    const Real* mass = nullptr;
   };
   /// The same arrays as x, y, z interleaved Reals (sphere k at [3k, 3k+2]): LAMMPS's atom->x[0],
   /// atom->v[0], atom->omega[0].
@@ -141,6 +156,7 @@ struct LawBatch {
     const Real* velocity;
     const Real* angular_velocity;
     const Real* radius;
+    const Real* mass = nullptr;
   };
   /// The same step with the kinematics gathered straight from the spheres' arrays into the
   /// vector lanes: contact l of the block (l < count, 1 <= count <= W) is the pair i[l], j[l];
@@ -164,7 +180,15 @@ struct LawBatch {
                               gather3(spheres.angular_velocity, j),
                               V([&](auto l) { return spheres.radius[i[l < count ? std::size_t(l) : 0]]; }),
                               V([&](auto l) { return spheres.radius[j[l < count ? std::size_t(l) : 0]]; })};
-    return update(params, s, kin, dt, step_index, out);
+    V mass(Real(0));
+    if constexpr (has_damping) {
+      THMC_ASSERT(spheres.mass);
+      mass = V([&](auto l) {
+        const std::size_t c = l < count ? std::size_t(l) : 0;
+        return Law::effective_mass(PairMass<Real>{spheres.mass[i[c]], spheres.mass[j[c]]});
+      });
+    }
+    return update(params, s, kin, mass, dt, step_index, out);
   }
 
  private:

@@ -19,6 +19,7 @@
 
 #include "thmc/bond/part.hpp"
 #include "thmc/config.hpp"
+#include "thmc/contact/damping.hpp"
 #include "thmc/contact/hertz_mindlin.hpp"
 #include "thmc/contact/kinematics.hpp"
 #include "thmc/contact/part.hpp"
@@ -29,31 +30,38 @@
 
 namespace thmc {
 
-template <class Real, class Particle, class Bond = NoBond<Real>>
+template <class Real, class Particle, class Bond = NoBond<Real>, class Damping = NoDamping<Real>>
 struct ContactLaw {
   static_assert(std::is_floating_point_v<Real>, "thmc::ContactModel: Real must be a floating-point type");
+  static_assert(detail::check_parts<Particle, Bond, Damping>());
 
   using real_type = Real;
   using particle_part = Particle;
   using bond_part = Bond;
-  using Parameters = ContactParametersOf<Real, typename Particle::Parameters>;
+  using damping_part = Damping;
+  using Parameters = ContactParametersOf<Real, typename Particle::Parameters, typename Damping::Parameters>;
 
   static constexpr bool has_rolling = Particle::has_rolling;
   static constexpr bool has_twisting = Particle::has_twisting;
   static constexpr bool has_bond = Bond::is_bond;
   static constexpr bool has_environment_updates = has_bond && Bond::has_environment_updates;
+  static constexpr bool has_damping = Damping::is_damping;
 
   /// The state over lane type L (thmc/math/lane.hpp): the frame, then the parts' slices.
   /// StateOf<Real> is the per-contact State; StateOf<pack> the SoA block of thmc/batch.hpp.
   template <class L>
-  struct StateOf : detail::FrameState<L>, Particle::template StateOf<L>, Bond::template StateOf<L> {
-    /// Every field: the normal, then the particle part's, then the bond part's.
+  struct StateOf : detail::FrameState<L>,
+                   Particle::template StateOf<L>,
+                   Bond::template StateOf<L>,
+                   Damping::template StateOf<L> {
+    /// Every field: the normal, then the particle part's, the bond part's, the damping part's.
     template <class V, class... S>
     static void visit_fields(V& visit, S&... s) {
       visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step"}, s.normal...);
       visit(FieldInfo{"gap", "m", Mirror::keep, "surface gap at the last step"}, s.gap...);
       Particle::template StateOf<L>::visit_fields(visit, s...);
       Bond::template StateOf<L>::visit_fields(visit, s...);
+      Damping::template StateOf<L>::visit_fields(visit, s...);
     }
   };
   /// Per-contact state: the parts' slices and the last normal. Value-initialise (`State s{}`)
@@ -71,34 +79,67 @@ struct ContactLaw {
   /// The incremental springs advance by the kinematics' velocities over dt, so dt is the time since
   /// the previous call for this contact (leapfrog: x_n with v_{n-1/2}); pass dt = 0 for an initial
   /// force evaluation. step_index is recorded as the breakage step if the bond fails in this step.
-  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old, const PairKinematics<Real>& kin,
-                                 Real dt, std::int64_t step_index) noexcept {
+  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old,
+                                             const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) noexcept {
+    static_assert(!has_damping, "thmc::ContactLaw: a law with damping needs the masses: step(params, state, "
+                                "kinematics, PairMass{m_i, m_j}, dt, step_index)");
+    return step(params, old, kin, PairMass<Real>{}, dt, step_index);
+  }
+  /// The same with the pair's masses (kg), which the damping part needs (ignored without it).
+  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old,
+                                             const PairKinematics<Real>& kin, const PairMass<Real>& mass, Real dt,
+                                             std::int64_t step_index) noexcept {
     StepResult r;
     r.state = old;
     advance<Real>(params, old, contact_frame(kin, old.normal), kin.radius_i, kin.radius_j, dt, step_index, r.state,
-                  r.forces);
+                  r.forces, effective_mass(mass));
     return r;
   }
 
   /// The same step from a frame the host built itself (e.g. thmc::plane_contact_frame for a
   /// sphere on a wall); radius_j is the partner's radius (plane_radius() for a plane).
-  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old, const ContactFrame<Real>& frame,
-                                 Real radius_i, Real radius_j, Real dt, std::int64_t step_index) noexcept {
+  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old,
+                                             const ContactFrame<Real>& frame, Real radius_i, Real radius_j, Real dt,
+                                             std::int64_t step_index) noexcept {
+    static_assert(!has_damping, "thmc::ContactLaw: a law with damping needs the masses (mass_j = +inf for a plane)");
+    return step(params, old, frame, radius_i, radius_j, PairMass<Real>{}, dt, step_index);
+  }
+  THMC_HD THMC_INLINE static StepResult step(const Parameters& params, const State& old,
+                                             const ContactFrame<Real>& frame, Real radius_i, Real radius_j,
+                                             const PairMass<Real>& mass, Real dt, std::int64_t step_index) noexcept {
     StepResult r;
     r.state = old;
-    advance<Real>(params, old, frame, radius_i, radius_j, dt, step_index, r.state, r.forces);
+    advance<Real>(params, old, frame, radius_i, radius_j, dt, step_index, r.state, r.forces, effective_mass(mass));
     return r;
   }
 
   /// The same step with the state updated in place (what a host with a flat state array calls):
   /// identical results to step(), without copying the unchanged parts of the state.
-  THMC_HD THMC_INLINE static ContactForces<Real> update(const Parameters& params, State& state, const PairKinematics<Real>& kin,
-                                            Real dt, std::int64_t step_index) noexcept {
+  THMC_HD THMC_INLINE static ContactForces<Real> update(const Parameters& params, State& state,
+                                                        const PairKinematics<Real>& kin, Real dt,
+                                                        std::int64_t step_index) noexcept {
+    static_assert(!has_damping, "thmc::ContactLaw: a law with damping needs the masses: update(params, state, "
+                                "kinematics, PairMass{m_i, m_j}, dt, step_index)");
+    return update(params, state, kin, PairMass<Real>{}, dt, step_index);
+  }
+  THMC_HD THMC_INLINE static ContactForces<Real> update(const Parameters& params, State& state,
+                                                        const PairKinematics<Real>& kin, const PairMass<Real>& mass,
+                                                        Real dt, std::int64_t step_index) noexcept {
     ContactForces<Real> out;
     advance<Real>(params, state, contact_frame(kin, state.normal), kin.radius_i, kin.radius_j, dt, step_index, state,
-                  out);
+                  out, effective_mass(mass));
     return out;
   }
+
+  /// m* of the pair for the damping part (0 without one: nothing reads it).
+  THMC_HD static Real effective_mass(const PairMass<Real>& mass) noexcept {
+    if constexpr (has_damping) return mass.effective();
+    (void)mass;
+    return Real(0);
+  }
+  /// The damping ratio of the pair's modes (0 without damping): the argument of
+  /// damped_critical_time_step (contact/timestep.hpp).
+  static Real damping_ratio(const Parameters& params) noexcept { return Damping::damping_ratio(params); }
 
   /// Total stiffnesses of the contact in its current state (particle part while the spheres
   /// overlap, bond part while intact): the input of the critical time step (contact/timestep.hpp).
@@ -151,7 +192,7 @@ struct ContactLaw {
   template <class L>
   THMC_HD THMC_INLINE static void advance(const Parameters& params, const StateOf<L>& old, const ContactFrame<L>& f,
                                           const L& radius_i, const L& radius_j, const L& dt, std::int64_t step_index,
-                                          StateOf<L>& s, ContactForces<L>& out,
+                                          StateOf<L>& s, ContactForces<L>& out, const L& effective_mass = L(0),
                                           lane::mask_t<L>* broke = nullptr) noexcept {
     const Vec3<L>& n = f.normal;
     const auto first = dot(old.normal, old.normal) == L(0);
@@ -161,9 +202,10 @@ struct ContactLaw {
     s.gap = f.gap;
     const HistoryRotation<L> rotation = history_rotation(old_normal, f, dt);
     const ContactFrame<L> rates = mid_step_rates(f, rotation, closing);
-    const ContactStep<L> c{rates, rotation, radius_i, radius_j, dt, step_index, closing};
+    const ContactStep<L> c{rates, rotation, radius_i, radius_j, dt, step_index, closing, effective_mass};
     ContactSums<L> sums;
-    Particle::step(params, old, s, c, sums);
+    const ParticleContact<L> contact = Particle::step(params, old, s, c, sums);
+    Damping::step(params, old, s, c, contact, sums);
     Bond::step(params, old, s, c, sums);
     if (broke) *broke = sums.broke;
     // Totals (eqs. 1-4): the shear forces act at the contact point; the moments act on i, their
@@ -190,6 +232,7 @@ inline constexpr unsigned rolling = 1u;              ///< rolling resistance (pa
 inline constexpr unsigned twisting = 2u;             ///< twisting resistance (particle and bond parts)
 inline constexpr unsigned bond = 4u;                 ///< the hydrate bond part
 inline constexpr unsigned environment_updates = 8u;  ///< bond properties may follow a changing T, P, w
+inline constexpr unsigned damping = 16u;             ///< viscous dashpots (contact/damping.hpp); off in `all`
 inline constexpr unsigned particle_only = rolling | twisting;
 inline constexpr unsigned full = rolling | twisting | bond;
 inline constexpr unsigned all = full | environment_updates;
@@ -206,7 +249,8 @@ struct bond_part_for<Real, Features, false> {
   using type = NoBond<Real>;
 };
 template <class Real, unsigned Features, class Particle>
-using law_for = ContactLaw<Real, Particle, typename bond_part_for<Real, Features>::type>;
+using law_for = ContactLaw<Real, Particle, typename bond_part_for<Real, Features>::type,
+                           std::conditional_t<(Features & feature::damping) != 0, ViscousDamping<Real>, NoDamping<Real>>>;
 }  // namespace detail
 
 /// Run-constant parameters of the Table 2 law (linear grains), validated once with validate().
@@ -221,7 +265,7 @@ template <class Real, unsigned Features = feature::full,
 struct ContactModel
     : detail::law_for<Real, Features,
                       ParticleTemplate<Real, (Features & feature::rolling) != 0, (Features & feature::twisting) != 0>> {
-  static_assert((Features & ~feature::all) == 0, "thmc::ContactModel: unknown feature bit");
+  static_assert((Features & ~(feature::all | feature::damping)) == 0, "thmc::ContactModel: unknown feature bit");
   static_assert(!(Features & feature::environment_updates) || (Features & feature::bond),
                 "thmc::ContactModel: feature::environment_updates needs feature::bond");
 };

@@ -352,7 +352,9 @@ void run_equality(const char* label, std::size_t divisor) {
   std::vector<typename Batch::StateBlock> blocks((contacts + W - 1) / W);
   for (std::size_t c = 0; c < blocks.size() * W; ++c) Batch::set_lane(blocks[c / W], c % W, scalar[c < contacts ? c : 0]);
   std::vector<thmc::Vec3<Real>> sx(2 * contacts), sv(2 * contacts), sw(2 * contacts);
-  std::vector<Real> sr(2 * contacts);
+  std::vector<Real> sr(2 * contacts), sm(2 * contacts);
+  // With damping: the pairs' masses (spheres of density 2500 kg/m^3).
+  std::vector<thmc::PairMass<Real>> masses(contacts);
   std::vector<std::uint32_t> index_i(contacts), index_j(contacts);
   for (std::size_t c = 0; c < contacts; ++c) {
     index_i[c] = static_cast<std::uint32_t>(2 * c);
@@ -360,7 +362,11 @@ void run_equality(const char* label, std::size_t divisor) {
   }
   long long gathered_mismatches = 0;
 
-  const typename Model::Parameters params{};
+  typename Model::Parameters params{};
+  if constexpr (Model::has_damping) {
+    params.damping.normal_coefficient = Real(0.43);
+    params.damping.tangential_coefficient = Real(0.2);
+  }
   std::vector<thmc::PairKinematics<Real>> kin(contacts);
   std::vector<thmc::ContactForces<Real>> f_scalar(contacts), f_batch(contacts);
   Coverage cov;
@@ -404,7 +410,9 @@ void run_equality(const char* label, std::size_t divisor) {
       const State before = scalar[c];
       const thmc::ContactFrame<Real> frame = thmc::contact_frame(kin[c], before.normal);
       const bool first = thmc::dot(before.normal, before.normal) == Real(0);
-      f_scalar[c] = Model::update(params, scalar[c], kin[c], dt, step);
+      const auto volume = [](Real r) { return Real(2500 * 4.18879020478639098) * r * r * r; };
+      masses[c] = {volume(kin[c].radius_i), volume(kin[c].radius_j)};
+      f_scalar[c] = Model::update(params, scalar[c], kin[c], masses[c], dt, step);
       cov.touching += frame.gap < 0;
       cov.first += first;
       cov.first_late += first && step > 0;
@@ -426,7 +434,7 @@ void run_equality(const char* label, std::size_t divisor) {
         }
       }
     }
-    Batch::update(params, batched.data(), kin.data(), contacts, dt, step, f_batch.data());
+    Batch::update(params, batched.data(), kin.data(), contacts, dt, step, f_batch.data(), masses.data());
     for (std::size_t c = 0; c < contacts; ++c) {
       sx[2 * c] = kin[c].position_i;
       sx[2 * c + 1] = kin[c].position_j;
@@ -437,7 +445,11 @@ void run_equality(const char* label, std::size_t divisor) {
       sr[2 * c] = kin[c].radius_i;
       sr[2 * c + 1] = kin[c].radius_j;
     }
-    const typename Batch::Spheres spheres{sx.data(), sv.data(), sw.data(), sr.data()};
+    for (std::size_t c = 0; c < contacts; ++c) {
+      sm[2 * c] = masses[c].mass_i;
+      sm[2 * c + 1] = masses[c].mass_j;
+    }
+    const typename Batch::Spheres spheres{sx.data(), sv.data(), sw.data(), sr.data(), sm.data()};
     for (std::size_t bl = 0; bl < blocks.size(); ++bl) {
       const std::size_t first = bl * W, count = std::min(W, contacts - first);
       typename Batch::ForcesBlock fb;
@@ -532,6 +544,14 @@ THMC_BATCH_HM_CASE(HertzMindlinDoubleParticleOnly, double, feature::particle_onl
 THMC_BATCH_HM_CASE(HertzMindlinDoubleFullEightLanes, double, feature::full, Double8, 4)
 THMC_BATCH_HM_CASE(HertzMindlinDoubleFullOneLane, double, feature::full, simd::scalar_abi, 4)
 THMC_BATCH_HM_CASE(HertzMindlinFloatFull, float, feature::full, simd::native_abi<float>, 4)
+
+// The damping part (dashpots on both grain laws).
+THMC_BATCH_CASE(DoubleFullDamping, double, feature::full | feature::damping, simd::native_abi<double>, 4)
+THMC_BATCH_CASE(DoubleFullDampingEightLanes, double, feature::full | feature::damping, Double8, 4)
+THMC_BATCH_CASE(DoubleFullDampingOneLane, double, feature::full | feature::damping, simd::scalar_abi, 4)
+THMC_BATCH_CASE(FloatParticleOnlyDamping, float, feature::particle_only | feature::damping, simd::native_abi<float>, 4)
+THMC_BATCH_HM_CASE(HertzMindlinDoubleFullDamping, double, feature::full | feature::damping, simd::native_abi<double>, 4)
+THMC_BATCH_HM_CASE(HertzMindlinFloatAllDamping, float, feature::all | feature::damping, simd::native_abi<float>, 4)
 
 // AoS <-> SoA: a state and kinematics survive the round trip bit for bit, remainder lanes repeat
 // contact 0, and store writes only the first count contacts.

@@ -6,8 +6,9 @@
 //   - thmc::ContactLaw<double, thmc::HertzMindlinParticle<double, false, false>>: Hertz normal,
 //     Mindlin no-slip tangential spring.
 // Test 1: elastic normal impact of two identical spheres. Test 2: elastic normal impact of a sphere
-// with a plane wall of the same material. Oblique impact (Chung & Ooi's test 4, "test 3" in our
-// validation set): a sphere hits the wall at incident angles where it slides throughout the contact.
+// with a plane wall of the same material. Test 4: oblique impact, a sphere hits the wall at
+// incident angles where it slides throughout the contact. (Test 3, normal impact at a prescribed
+// restitution, needs the damping part: tests/contact/restitution_test.cpp.)
 //
 // Leapfrog: positions x_n, velocities v_{n-1/2}; at step n the forces come from Model::step on x_n
 // with v_{n-1/2} over dt (the springs are incremental), then v_{n+1/2} = v_{n-1/2} + F_n / m dt,

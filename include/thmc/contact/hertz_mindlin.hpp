@@ -100,14 +100,25 @@ struct HertzMindlinParticle {
   static constexpr bool has_rolling = Rolling;
   static constexpr bool has_twisting = Twisting;
 
+  /// One step over lanes L; reports the lanes that touch and their tangent stiffnesses.
   template <class Params, class L>
-  THMC_HD THMC_INLINE static void step(const Params& params, const StateOf<L>& old, StateOf<L>& s, const ContactStep<L>& c,
-                           ContactSums<L>& sums) noexcept {
+  THMC_HD THMC_INLINE static ParticleContact<L> step(const Params& params, const StateOf<L>& old, StateOf<L>& s,
+                                                     const ContactStep<L>& c, ContactSums<L>& sums) noexcept {
     const auto touching = c.frame.gap < L(0);
-    if (lane::none(touching)) return detail::reset_particle_sliders(s);
-    // (The lanes apart take the root of a negative overlap: NaN, dropped by the sliders' selects.)
+    if (lane::none(touching)) {
+      detail::reset_particle_sliders(s);
+      return {touching, L(0), L(0)};
+    }
+    // (The lanes apart take the root of a negative overlap: NaN, dropped by the parts' selects.)
     const HertzMindlinContact<L> h = hertz_mindlin_contact(params.particle, c.radius_i, c.radius_j, -c.frame.gap);
     detail::step_particle_sliders(params.particle, old, s, c, h.normal_force, h.stiffness, touching, sums);
+    return {touching, h.stiffness.normal, h.stiffness.shear};
+  }
+
+  /// gamma_n of the damping part (thmc/contact/damping.hpp) for restitution e in [0.01, 1]: Tsuji's dashpot.
+  static Real damping_coefficient(Real restitution) {
+    detail::require_in_range("restitution", restitution, Real(0.01), Real(1), "");
+    return unchecked::hertz_damping_coefficient(restitution);
   }
 
   template <class Params>

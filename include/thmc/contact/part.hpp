@@ -61,6 +61,22 @@ struct ContactStep {
   L dt;                         ///< s since the previous call for this contact
   std::int64_t step_index;      ///< recorded as the breakage step
   L closing;                    ///< gap at the last call - gap now (m): > 0 when closing; 0 at the first call
+  L effective_mass;             ///< m* = m_i m_j / (m_i + m_j) (kg); 0 when the law has no damping part
+};
+
+/// What a particle part's step reports of its contact to the parts after it (damping): the lanes
+/// that touch and the tangent stiffnesses there (N/m).
+template <class L>
+struct ParticleContact {
+  lane::mask_t<L> touching;
+  L normal_stiffness, shear_stiffness;
+};
+
+/// The masses of a pair (kg), for a law with a damping part; a plane partner has mass_j = +inf.
+template <class Real>
+struct PairMass {
+  Real mass_i, mass_j;
+  THMC_HD Real effective() const noexcept { return Real(1) / (Real(1) / mass_i + Real(1) / mass_j); }
 };
 
 /// Running sums of the parts' contributions, in the order the parts add them.
@@ -73,19 +89,29 @@ struct ContactSums {
   lane::mask_t<L> broke = lane::mask_t<L>(false);  ///< the lanes whose bond broke in this step
 };
 
-/// Run-constant parameters of a composed law: the particle part's, and the bond's Poisson ratio
-/// (unused without a bond part). Validated once with validate().
-template <class Real, class ParticleParams>
+/// Parameters of a part that has none.
+struct NoParameters {};
+
+/// Run-constant parameters of a composed law: the particle part's, the bond's Poisson ratio
+/// (unused without a bond part) and the damping part's. Validated once with validate().
+template <class Real, class ParticleParams, class DampingParams = NoParameters>
 struct ContactParametersOf {
+  ParticleParams particle{};
+  Real bond_poisson_ratio = Real(0.32);  ///< nu_b: K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)
+  DampingParams damping{};
+};
+/// Without a damping part: no member at all (hosts write parameters as bytes; nothing to pad).
+template <class Real, class ParticleParams>
+struct ContactParametersOf<Real, ParticleParams, NoParameters> {
   ParticleParams particle{};
   Real bond_poisson_ratio = Real(0.32);  ///< nu_b: K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)
 };
 
-template <class Real, class ParticleParams>
-struct ParameterTable<ContactParametersOf<Real, ParticleParams>> {
+template <class Real, class ParticleParams, class DampingParams>
+struct ParameterTable<ContactParametersOf<Real, ParticleParams, DampingParams>> {
   static constexpr const char* prefix = "";
   static constexpr auto table() {
-    using P = ContactParametersOf<Real, ParticleParams>;
+    using P = ContactParametersOf<Real, ParticleParams, DampingParams>;
     return std::array<ParameterInfo<P, Real>, 1>{{
         {"bond_poisson_ratio", &P::bond_poisson_ratio, "", {Real(-1), Real(0.5), true, false},
          "nu_b, Poisson ratio of the hydrate bond (shear and twisting stiffness)"},
@@ -93,24 +119,81 @@ struct ParameterTable<ContactParametersOf<Real, ParticleParams>> {
   }
 };
 
-template <class Real, class ParticleParams>
-void validate(const ContactParametersOf<Real, ParticleParams>& p) {
+template <class Real, class ParticleParams, class DampingParams>
+void validate(const ContactParametersOf<Real, ParticleParams, DampingParams>& p) {
   validate(p.particle);
   validate_table(p);
+  if constexpr (!std::is_same_v<DampingParams, NoParameters>) validate(p.damping);
 }
 
 namespace detail {
-struct NoBondSlice {
+/// The state slice of a part that stores nothing (one type per kind of part: distinct bases).
+template <int Kind>
+struct EmptySlice {
   template <class V, class... S>
   static void visit_fields(V&, S&...) {}
 };
 }  // namespace detail
 
+namespace detail {
+// The part contract (docs/architecture.md), checked by ContactLaw with a message per missing piece.
+template <class P, class = void> struct has_parameters : std::false_type {};
+template <class P> struct has_parameters<P, std::void_t<typename P::Parameters>> : std::true_type {};
+template <class P, class = void> struct has_state_of : std::false_type {};
+template <class P>
+struct has_state_of<P, std::void_t<typename P::template StateOf<double>, typename P::State>> : std::true_type {};
+template <class P, class = void> struct has_feature_flags : std::false_type {};
+template <class P>
+struct has_feature_flags<P, std::void_t<decltype(bool{P::has_rolling}), decltype(bool{P::has_twisting})>>
+    : std::true_type {};
+template <class P, class = void> struct is_bond_part : std::false_type {};
+template <class P>
+struct is_bond_part<P, std::void_t<decltype(bool{P::is_bond}), decltype(bool{P::has_environment_updates}),
+                                   typename P::Properties, typename P::Environment>> : std::true_type {};
+template <class P, class = void> struct is_damping_part : std::false_type {};
+template <class P>
+struct is_damping_part<P, std::void_t<decltype(bool{P::is_damping}), typename P::Parameters>> : std::true_type {};
+
+template <class Particle, class Bond, class Damping>
+constexpr bool check_parts() {
+  static_assert(has_parameters<Particle>::value, "thmc::ContactLaw: the particle part needs `using Parameters`");
+  static_assert(has_state_of<Particle>::value,
+                "thmc::ContactLaw: the particle part needs `template <class L> using StateOf` and `using State`");
+  static_assert(has_feature_flags<Particle>::value,
+                "thmc::ContactLaw: the particle part needs `static constexpr bool has_rolling, has_twisting`");
+  static_assert(has_state_of<Bond>::value,
+                "thmc::ContactLaw: the bond part needs `template <class L> using StateOf` and `using State`");
+  static_assert(is_bond_part<Bond>::value,
+                "thmc::ContactLaw: the bond part needs `is_bond`, `has_environment_updates`, `Properties`, "
+                "`Environment` (thmc::NoBond for none)");
+  static_assert(has_state_of<Damping>::value,
+                "thmc::ContactLaw: the damping part needs `template <class L> using StateOf` and `using State`");
+  static_assert(is_damping_part<Damping>::value,
+                "thmc::ContactLaw: the damping part needs `is_damping` and `Parameters` (thmc::NoDamping for none)");
+  return true;
+}
+}  // namespace detail
+
+/// The damping part of a law without damping: stores and computes nothing.
+template <class Real>
+struct NoDamping {
+  using Parameters = NoParameters;
+  template <class L>
+  using StateOf = detail::EmptySlice<2>;
+  using State = StateOf<Real>;
+  static constexpr bool is_damping = false;
+  template <class Params, class S, class L>
+  THMC_HD static void step(const Params&, const S&, S&, const ContactStep<L>&, const ParticleContact<L>&,
+                           ContactSums<L>&) noexcept {}
+  template <class Params>
+  static Real damping_ratio(const Params&) noexcept { return Real(0); }
+};
+
 /// The part for a contact without cement: stores and computes nothing.
 template <class Real>
 struct NoBond {
   template <class L>
-  using StateOf = detail::NoBondSlice;
+  using StateOf = detail::EmptySlice<1>;
   using State = StateOf<Real>;
   struct Properties {};
   struct Environment {};

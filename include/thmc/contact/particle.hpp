@@ -6,6 +6,7 @@
 
 #include "thmc/config.hpp"
 #include "thmc/contact/kinematics.hpp"
+#include "thmc/contact/damping.hpp"
 #include "thmc/contact/part.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/describe.hpp"
@@ -214,13 +215,24 @@ struct LinearParticle {
   static constexpr bool has_rolling = Rolling;
   static constexpr bool has_twisting = Twisting;
 
+  /// One step over lanes L; reports the lanes that touch and their stiffnesses.
   template <class Params, class L>
-  THMC_HD THMC_INLINE static void step(const Params& params, const StateOf<L>& old, StateOf<L>& s, const ContactStep<L>& c,
-                           ContactSums<L>& sums) noexcept {
+  THMC_HD THMC_INLINE static ParticleContact<L> step(const Params& params, const StateOf<L>& old, StateOf<L>& s,
+                                                     const ContactStep<L>& c, ContactSums<L>& sums) noexcept {
     const auto touching = c.frame.gap < L(0);
-    if (lane::none(touching)) return detail::reset_particle_sliders(s);
+    if (lane::none(touching)) {
+      detail::reset_particle_sliders(s);
+      return {touching, L(0), L(0)};
+    }
     const ParticleStiffness<L> k = particle_stiffness(params.particle, c.radius_i, c.radius_j);
     detail::step_particle_sliders(params.particle, old, s, c, k.normal * (-c.frame.gap), k, touching, sums);
+    return {touching, k.normal, k.shear};
+  }
+
+  /// gamma_n of the damping part (thmc/contact/damping.hpp) for restitution e in (0, 1]: a constant dashpot.
+  static Real damping_coefficient(Real restitution) {
+    detail::require_in_range("restitution", restitution, Real(0), Real(1), "", true);
+    return unchecked::linear_damping_coefficient(restitution);
   }
 
   template <class Params>

@@ -81,6 +81,23 @@ THMC_HD inline Real pair_critical_time_step(const ContactStiffness<Real>& k, con
   return w2 > Real(0) ? Real(2) / std::sqrt(w2) : Real(HUGE_VAL);
 }
 
+/// Factor by which viscous damping at ratio beta (c = 2 beta m w for a mode of frequency w, the
+/// damping part's ContactLaw::damping_ratio) shortens the critical step of a leapfrog whose dashpot
+/// reads v_(n-1/2): w dt <= 2 (sqrt(1 + beta^2) - beta), written without the cancellation
+/// (docs/physics.md section 12). 1 for beta = 0.
+template <class Real>
+THMC_HD inline Real damped_step_factor(Real damping_ratio) noexcept {
+  return Real(1) / (std::sqrt(Real(1) + damping_ratio * damping_ratio) + damping_ratio);
+}
+
+/// Critical time step of one contact with damping ratio beta (s): pair_critical_time_step times
+/// damped_step_factor(beta).
+template <class Real>
+THMC_HD inline Real pair_critical_time_step(const ContactStiffness<Real>& k, const BodyInertia<Real>& i,
+                                            const BodyInertia<Real>& j, Real damping_ratio) noexcept {
+  return pair_critical_time_step(k, i, j) * damped_step_factor(damping_ratio);
+}
+
 /// Per-particle bound for a particle with many contacts: add() every contact, then
 /// critical_time_step(). Block Gershgorin on the mass-scaled stiffness matrix (6x6 blocks per
 /// sphere): w_max^2 <= max_i [ sum_c ||A_ii^c|| + ||A_ij^c|| ]. Within a contact the normal,
@@ -109,6 +126,10 @@ struct ParticleTimeStepBound {
   THMC_HD Real critical_time_step() const noexcept {
     return row_sum > Real(0) ? Real(2) / std::sqrt(row_sum * detail::frequency_rounding_margin<Real>())
                              : Real(HUGE_VAL);
+  }
+  /// The same with damping ratio beta (damped_step_factor).
+  THMC_HD Real critical_time_step(Real damping_ratio) const noexcept {
+    return critical_time_step() * damped_step_factor(damping_ratio);
   }
 };
 
