@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstddef>
 #include <initializer_list>
+#include <string>
 #include <type_traits>
 
 #include "thmc/bond/geometry.hpp"
@@ -75,8 +77,20 @@ THMC_HD auto bond_event(const typename Model::State& before, const typename Mode
 
 /// Broken bonds by envelope side and dominant term (eq. 5), and by the sign of F_n,b before failure.
 struct BreakageCounts {
-  std::int64_t by_mode[2][4] = {};  ///< [FailureSide][FailureTerm]
-  std::int64_t compressed = 0;      ///< broken while F_n,b > 0
+  static constexpr std::size_t sides = enum_count<FailureSide>();
+  static constexpr std::size_t terms = enum_count<FailureTerm>();
+  static constexpr std::size_t modes = sides * terms;  ///< failure modes: side x term (8)
+
+  std::int64_t by_mode[sides][terms] = {};  ///< [FailureSide][FailureTerm]
+  std::int64_t compressed = 0;              ///< broken while F_n,b > 0
+
+  /// Mode k (0 .. modes - 1, side-major: the order of by_mode) and its name ("tension_shear").
+  static constexpr FailureSide side_of(std::size_t k) noexcept { return EnumTable<FailureSide>::values[k / terms].value; }
+  static constexpr FailureTerm term_of(std::size_t k) noexcept { return EnumTable<FailureTerm>::values[k % terms].value; }
+  static std::string mode_name(std::size_t k) {
+    return std::string(to_string(side_of(k))) + "_" + to_string(term_of(k));
+  }
+  std::int64_t mode(std::size_t k) const noexcept { return by_mode[k / terms][k % terms]; }
 
   template <class Real>
   void add(const BondEvent<Real>& e) noexcept {
@@ -91,8 +105,8 @@ struct BreakageCounts {
   }
   std::int64_t total() const noexcept { return on_side(FailureSide::tension) + on_side(FailureSide::compression); }
   BreakageCounts& operator+=(const BreakageCounts& o) noexcept {
-    for (int s = 0; s < 2; ++s)
-      for (int t = 0; t < 4; ++t) by_mode[s][t] += o.by_mode[s][t];
+    for (std::size_t s = 0; s < sides; ++s)
+      for (std::size_t t = 0; t < terms; ++t) by_mode[s][t] += o.by_mode[s][t];
     compressed += o.compressed;
     return *this;
   }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 #include "thmc/error.hpp"
 #include "thmc/math/roots.hpp"
 #include "thmc/math/vec3.hpp"

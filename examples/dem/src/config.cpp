@@ -258,9 +258,7 @@ std::vector<std::string> sample_keys() {
 std::string value_of(const Config& c, const std::string& key) { return format(c, find(key, "config")); }
 
 thmc::Normalisation normalisation_of(const Config& c) {
-  if (c.normalisation == "geometric") return thmc::Normalisation::geometric;
-  if (c.normalisation == "exact") return thmc::Normalisation::exact;
-  return thmc::Normalisation::published;
+  return thmc::parse_enum<thmc::Normalisation>("hydrate.normalisation", c.normalisation);  // the library's names
 }
 
 std::string describe_keys() {

@@ -71,15 +71,18 @@ Fix *fix_neigh_history_thmc_creator(LAMMPS *lmp, int narg, char **arg) {
 
 const char *const custom_names[3] = {"thmc_temperature", "thmc_pore_pressure", "thmc_salinity"};
 
-// pair_style thmc normalisation: the keyword's values; the restart settings store the index here
-// (0 published, 1 exact, 2 geometric), fixed by the file format.
-constexpr thmc::Normalisation normalisations[3] = {thmc::Normalisation::published, thmc::Normalisation::exact,
-                                                   thmc::Normalisation::geometric};
-const char *const normalisation_names[3] = {"published", "exact", "geometric"};
+// pair_style thmc normalisation: the keyword's values are the library's names (thmc::EnumTable);
+// the restart settings store the index in that table (0 published, 1 exact, 2 geometric), fixed by
+// the file format.
+using Normalisations = thmc::EnumTable<thmc::Normalisation>;
+static_assert(Normalisations::values.size() == 3 && Normalisations::values[0].value == thmc::Normalisation::published &&
+                  Normalisations::values[1].value == thmc::Normalisation::exact &&
+                  Normalisations::values[2].value == thmc::Normalisation::geometric,
+              "pair thmc: the restart settings' normalisation index is fixed by the file format");
 
 int normalisation_index(thmc::Normalisation n) {
   int k = 0;
-  while (k < 2 && normalisations[k] != n) ++k;
+  while (k < 2 && Normalisations::values[k].value != n) ++k;
   return k;
 }
 
@@ -217,7 +220,8 @@ void PairThmc::compute(int eflag, int vflag) {
     extra[bond_virial + k] = sums.stress.bond[k];
     extra[grain_virial + k] = sums.stress.grain[k];
   }
-  for (int k = 0; k < 8; ++k) delta_broken[k] += static_cast<double>(sums.broken.by_mode[k / 4][k % 4]);
+  for (std::size_t k = 0; k < thmc::BreakageCounts::modes; ++k)
+    delta_broken[k] += static_cast<double>(sums.broken.mode(k));
   if (neighbor->ago == 0) fold_counters();  // reneighboring steps are collective: keep the base current
 
   const double natoms = atom->natoms > 0 ? static_cast<double>(atom->natoms) : 1.0;
@@ -225,7 +229,7 @@ void PairThmc::compute(int eflag, int vflag) {
   extra[total_coordination] = 2.0 * extra[total_coordination] / natoms;
   const double base_share = comm->me == 0 ? 1.0 : 0.0;
   extra[broken_bonds] = 0.0;
-  for (int k = 0; k < 8; ++k) {
+  for (std::size_t k = 0; k < thmc::BreakageCounts::modes; ++k) {
     extra[broken_by_mode + k] = base_share * base_broken[k] + delta_broken[k];
     extra[broken_bonds] += extra[broken_by_mode + k];
   }
@@ -315,9 +319,10 @@ void PairThmc::scatter_contact(const ContactInput &c, const State &next, const t
 }
 
 void PairThmc::fold_counters() {
-  double sum[8];
-  MPI_Allreduce(delta_broken, sum, 8, MPI_DOUBLE, MPI_SUM, world);
-  for (int k = 0; k < 8; ++k) {
+  constexpr int modes = static_cast<int>(thmc::BreakageCounts::modes);
+  double sum[modes];
+  MPI_Allreduce(delta_broken, sum, modes, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < modes; ++k) {
     base_broken[k] += sum[k];
     delta_broken[k] = 0.0;
   }
@@ -516,13 +521,11 @@ void PairThmc::settings(int narg, char **arg) {
       else error->all(FLERR, std::string("pair_style thmc: kernel ") + arg[iarg + 1] + ": expected batch or scalar");
       iarg += 2;
     } else if (strcmp(arg[iarg], "normalisation") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "pair_style thmc: normalisation needs published, exact or geometric");
-      int k = 0;
-      while (k < 3 && strcmp(arg[iarg + 1], normalisation_names[k]) != 0) ++k;
-      if (k == 3)
-        error->all(FLERR, std::string("pair_style thmc: normalisation ") + arg[iarg + 1] +
-                              ": expected published, exact or geometric");
-      normalisation = normalisations[k];
+      if (iarg + 2 > narg)
+        error->all(FLERR, "pair_style thmc: normalisation needs " + thmc::enum_names<thmc::Normalisation>());
+      if (!thmc::parse_enum(arg[iarg + 1], normalisation))
+        error->all(FLERR, std::string("pair_style thmc: normalisation ") + arg[iarg + 1] + ": expected " +
+                              thmc::enum_names<thmc::Normalisation>());
       iarg += 2;
     } else {
       error->all(FLERR, std::string("pair_style thmc: unknown keyword ") + arg[iarg]);
@@ -658,6 +661,8 @@ constexpr char layout_tag[8] = {'T', 'H', 'M', 'C', 'P', 'A', 'I', 'R'};
 constexpr int layout_format = 2;
 constexpr int layout_format_without_normalisation = 1;
 constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR * 100 + THMC_VERSION_PATCH;
+constexpr int broken_counters = 8;  // double[8] in the settings record
+static_assert(thmc::BreakageCounts::modes == broken_counters, "pair thmc: the restart settings hold 8 counters");
 
 struct Fnv1a {
   std::uint64_t value = 0xcbf29ce484222325ull;
@@ -744,7 +749,7 @@ void PairThmc::write_restart_settings(FILE *fp) {
   fwrite(&update_every, sizeof(int), 1, fp);
   const int reading = normalisation_index(normalisation);
   fwrite(&reading, sizeof(int), 1, fp);
-  fwrite(base_broken, sizeof(double), 8, fp);
+  fwrite(base_broken, sizeof(double), broken_counters, fp);
 }
 
 // Refuses (on every rank) a layout record that this build cannot continue, naming what differs.
@@ -809,7 +814,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
     if (!bad_length) {
       utils::sfread(FLERR, &update_every, sizeof(int), 1, fp, nullptr, error);
       if (record.format >= layout_format) utils::sfread(FLERR, &reading, sizeof(int), 1, fp, nullptr, error);
-      utils::sfread(FLERR, base_broken, sizeof(double), 8, fp, nullptr, error);
+      utils::sfread(FLERR, base_broken, sizeof(double), broken_counters, fp, nullptr, error);
     }
   }
   MPI_Bcast(&bad_length, 1, MPI_INT, 0, world);
@@ -821,17 +826,17 @@ void PairThmc::read_restart_settings(FILE *fp) {
   MPI_Bcast(&text[0][0], 3 * 256, MPI_CHAR, 0, world);
   MPI_Bcast(&update_every, 1, MPI_INT, 0, world);
   MPI_Bcast(&reading, 1, MPI_INT, 0, world);
-  MPI_Bcast(base_broken, 8, MPI_DOUBLE, 0, world);
+  MPI_Bcast(base_broken, broken_counters, MPI_DOUBLE, 0, world);
   if (reading < 0 || reading > 2)
     error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: normalisation {} (0 published, 1 exact, "
                                   "2 geometric)",
                                   restart_file, reading));
-  normalisation = normalisations[reading];
+  normalisation = Normalisations::values[reading].value;
   if (record.format == layout_format_without_normalisation && comm->me == 0)
     utils::logmesg(lmp, fmt::format("pair thmc: restart file '{}': settings of format {}, written before the "
                                     "normalisation keyword by a pair thmc that always used published: continuing "
                                     "with normalisation {}\n",
-                                    restart_file, record.format, normalisation_names[reading]));
+                                    restart_file, record.format, thmc::to_string(normalisation)));
   environment_per_atom = per_atom != 0;
   for (int k = 0; k < 3; ++k) environment_text[k].assign(text[k], static_cast<size_t>(length[k]));
   for (double &d : delta_broken) d = 0.0;

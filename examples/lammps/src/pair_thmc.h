@@ -40,14 +40,15 @@ class PairThmc : public Pair {
   enum Extra {
     intact_bonds = 0,
     broken_bonds = 1,         ///< cumulative since the bonds formed
-    broken_by_mode = 2,       ///< 8 entries: tension side normal, shear, rolling, twisting; then compression side
-    particle_contacts = 10,   ///< overlapping pairs
-    bonded_coordination = 11, ///< 2 intact / N
-    total_coordination = 12,  ///< 2 (pairs overlapping or bonded) / N
-    bond_virial = 13,         ///< 6 entries xx yy zz xy xz yz (N m): thmc::StressSums (eq. 25), bond part, symmetric
-    grain_virial = 19,        ///< 6 entries: the particle (grain) part, the rest of the pair virial
-    extra_count = 25
+    broken_by_mode = 2,       ///< thmc::BreakageCounts::modes entries, in its order (BreakageCounts::mode_name)
+    particle_contacts = broken_by_mode + int(thmc::BreakageCounts::modes),  ///< overlapping pairs
+    bonded_coordination = particle_contacts + 1,  ///< 2 intact / N
+    total_coordination = particle_contacts + 2,   ///< 2 (pairs overlapping or bonded) / N
+    bond_virial = particle_contacts + 3,  ///< 6 entries xx yy zz xy xz yz (N m): thmc::StressSums (eq. 25), bond part
+    grain_virial = bond_virial + 6,       ///< 6 entries: the particle (grain) part, the rest of the pair virial
+    extra_count = grain_virial + 6
   };
+  static_assert(particle_contacts == 10 && extra_count == 25, "pair thmc: the pvector layout is documented (README)");
   /// svector layout (compute pair/local p1..p10), from the stored per-contact state.
   static constexpr int single_count = 10;
 
@@ -133,8 +134,8 @@ class PairThmc : public Pair {
   int split_vatom_rows = 0;
 
   // broken-bond counters: base (identical on all ranks, restart) + delta (this rank since last fold)
-  double base_broken[8] = {};
-  double delta_broken[8] = {};
+  double base_broken[thmc::BreakageCounts::modes] = {};
+  double delta_broken[thmc::BreakageCounts::modes] = {};
 
   int coeff_stride = 0;                    // ntypes + 1 when allocated
   TypePair &pair_coeffs(int itype, int jtype) { return coeffs[static_cast<size_t>(itype * coeff_stride + jtype)]; }

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 #include "thmc/error.hpp"
 #include "thmc/math/lane.hpp"
 
@@ -28,6 +29,20 @@ enum class FailureSide { tension, compression };
 /// The term of eq. 5 that dominates: normal when the normal force alone is at or beyond a tip
 /// (S <= 0) or no shear / moment term contributes.
 enum class FailureTerm { normal, shear, rolling, twisting };
+
+template <>
+struct EnumTable<FailureSide> {
+  static constexpr const char* name = "FailureSide";
+  static constexpr const char* doc = "Side of the bond envelope (eq. 5): compression when 2 F_n > R_nc - R_nt, tension otherwise.";
+  static constexpr std::array<EnumName<FailureSide>, 2> values{{{"tension", FailureSide::tension}, {"compression", FailureSide::compression}}};
+};
+
+template <>
+struct EnumTable<FailureTerm> {
+  static constexpr const char* name = "FailureTerm";
+  static constexpr const char* doc = "Dominant term of eq. 5: normal (at or beyond a tip, or no shear/moment load), shear, rolling or twisting.";
+  static constexpr std::array<EnumName<FailureTerm>, 4> values{{{"normal", FailureTerm::normal}, {"shear", FailureTerm::shear}, {"rolling", FailureTerm::rolling}, {"twisting", FailureTerm::twisting}}};
+};
 
 /// Normal resistances and radius of one bond (eq. 6).
 template <class Real>

@@ -9,6 +9,7 @@
 #include "thmc/bond/properties.hpp"
 #include "thmc/bond/stiffness.hpp"
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 #include "thmc/contact/part.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/describe.hpp"
@@ -19,6 +20,13 @@
 namespace thmc {
 
 enum class BondStatus : std::uint8_t { none = 0, intact = 1, broken = 2 };
+
+template <>
+struct EnumTable<BondStatus> {
+  static constexpr const char* name = "BondStatus";
+  static constexpr const char* doc = "Bond of a contact: none, intact or broken.";
+  static constexpr std::array<EnumName<BondStatus>, 3> values{{{"none", BondStatus::none}, {"intact", BondStatus::intact}, {"broken", BondStatus::broken}}};
+};
 
 namespace detail {
 // The bond part's optional slices, empty when switched off (empty bases take no space).
@@ -75,10 +83,13 @@ struct HydrateBond {
       visit(FieldInfo{"bond_shear_force", "N", Mirror::negate, "F_s,b on i"}, s.bond_shear_force...);
       constant("breakage_step", "", "step at which the bond broke (-1 while intact, 0 if never bonded)",
                s.breakage_step...);
-      visit(FieldInfo{"bond_status", "", Mirror::keep, "0 none, 1 intact, 2 broken", 3}, s.bond_status...);
-      visit(FieldInfo{"failure_side", "", Mirror::keep, "0 tension, 1 compression (valid when broken)", 2},
+      visit(FieldInfo{"bond_status", "", Mirror::keep, "0 none, 1 intact, 2 broken", int(enum_count<BondStatus>())},
+            s.bond_status...);
+      visit(FieldInfo{"failure_side", "", Mirror::keep, "0 tension, 1 compression (valid when broken)",
+                      int(enum_count<FailureSide>())},
             s.failure_side...);
-      visit(FieldInfo{"failure_term", "", Mirror::keep, "0 normal, 1 shear, 2 rolling, 3 twisting (valid when broken)", 4},
+      visit(FieldInfo{"failure_term", "", Mirror::keep, "0 normal, 1 shear, 2 rolling, 3 twisting (valid when broken)",
+                      int(enum_count<FailureTerm>())},
             s.failure_term...);
       if constexpr (Rolling)
         visit(FieldInfo{"bond_rolling_moment", "N m", Mirror::negate, "bond rolling moment on i"},

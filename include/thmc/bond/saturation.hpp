@@ -17,6 +17,7 @@
 
 #include "thmc/bond/geometry.hpp"
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 #include "thmc/error.hpp"
 #include "thmc/math/roots.hpp"
 
@@ -43,6 +44,18 @@ enum class RadiusMultiplierStatus {
   resolution_limit,  ///< bracket at floating-point resolution, no jump: tolerance below rounding
   max_iterations,    ///< budget spent; the best point so far is reported
   unreachable        ///< target <= 0 or above S_MH(lambda = 1); lambda = 1 is reported
+};
+
+template <>
+struct EnumTable<RadiusMultiplierStatus> {
+  static constexpr const char* name = "RadiusMultiplierStatus";
+  static constexpr const char* doc = "Outcome of solve_radius_multiplier (eq. 14 inverted for lambda).";
+  static constexpr std::array<EnumName<RadiusMultiplierStatus>, 5> values{
+      {{"converged", RadiusMultiplierStatus::converged},
+       {"inside_jump", RadiusMultiplierStatus::inside_jump},
+       {"resolution_limit", RadiusMultiplierStatus::resolution_limit},
+       {"max_iterations", RadiusMultiplierStatus::max_iterations},
+       {"unreachable", RadiusMultiplierStatus::unreachable}}};
 };
 
 template <class Real>

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 #include "thmc/error.hpp"
 #include "thmc/hydrate/equilibrium.hpp"
 
@@ -25,6 +26,20 @@ namespace thmc {
 
 enum class Zone { I, II, III };
 enum class Normalisation { published, exact, geometric };
+
+template <>
+struct EnumTable<Zone> {
+  static constexpr const char* name = "Zone";
+  static constexpr const char* doc = "Stability zone of a state point (eqs. 21/22): I nearer the hydrate-liquid-water line, II nearer the hydrate-ice line, III outside the stability field (P <= P_eq, L = 0).";
+  static constexpr std::array<EnumName<Zone>, 3> values{{{"I", Zone::I}, {"II", Zone::II}, {"III", Zone::III}}};
+};
+
+template <>
+struct EnumTable<Normalisation> {
+  static constexpr const char* name = "Normalisation";
+  static constexpr const char* doc = "Reading of eqs. 21/22 for the stability distance L: 'published' (eq. 22 as printed, the paper's own), 'exact' (eq. 21 unrounded) or 'geometric' (true Euclidean distance). docs/physics.md section 6.";
+  static constexpr std::array<EnumName<Normalisation>, 3> values{{{"published", Normalisation::published}, {"exact", Normalisation::exact}, {"geometric", Normalisation::geometric}}};
+};
 
 /// The reading of L that every default argument and option takes: geometric. It is the only reading
 /// continuous across the Zone I/II boundary, and the one that reproduces the paper's DEM yields at 0-3 wt%

@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 #include "thmc/error.hpp"
 #include "thmc/hydrate/equilibrium.hpp"
 #include "thmc/hydrate/stability.hpp"
@@ -27,6 +28,13 @@ inline constexpr double hydrate_modulus_intercept = 150.49e6;  ///< E50 at L = 0
 
 /// How tensile_strength solves eq. 23 (all give the same s; kept selectable for benchmarks).
 enum class TensileSolver { closed_form, newton, bisection, brent };
+
+template <>
+struct EnumTable<TensileSolver> {
+  static constexpr const char* name = "TensileSolver";
+  static constexpr const char* doc = "How eq. 23 is solved for the tensile strength (all give the same s).";
+  static constexpr std::array<EnumName<TensileSolver>, 4> values{{{"closed_form", TensileSolver::closed_form}, {"newton", TensileSolver::newton}, {"bisection", TensileSolver::bisection}, {"brent", TensileSolver::brent}}};
+};
 
 /// Solution of eq. 23 for the tensile strength.
 template <class Real>

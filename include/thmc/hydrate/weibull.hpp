@@ -8,11 +8,19 @@
 #include <cmath>
 
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 #include "thmc/error.hpp"
 
 namespace thmc {
 
 enum class SizeEffectKind { constant, weibull };
+
+template <>
+struct EnumTable<SizeEffectKind> {
+  static constexpr const char* name = "SizeEffectKind";
+  static constexpr const char* doc = "Size-effect factor alpha_s of eq. 23: a constant (paper: 30) or Weibull scaling per bond (eq. 24).";
+  static constexpr std::array<EnumName<SizeEffectKind>, 2> values{{{"constant", SizeEffectKind::constant}, {"weibull", SizeEffectKind::weibull}}};
+};
 
 namespace unchecked {
 

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "thmc/config.hpp"
+#include "thmc/enums.hpp"
 
 namespace thmc::math {
 
@@ -171,3 +172,14 @@ THMC_HD RootResult<Real> brent(F&& f, Real lo, Real hi, Real rel_tol, int max_ev
 }
 
 }  // namespace thmc::math
+
+namespace thmc {
+template <>
+struct EnumTable<math::RootStatus> {
+  static constexpr const char* name = "RootStatus";
+  static constexpr const char* doc = "Outcome of a bracketed root solve.";
+  static constexpr std::array<EnumName<math::RootStatus>, 3> values{{{"converged", math::RootStatus::converged},
+                                                                     {"max_iterations", math::RootStatus::max_iterations},
+                                                                     {"not_bracketed", math::RootStatus::not_bracketed}}};
+};
+}  // namespace thmc
