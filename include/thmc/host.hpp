@@ -238,6 +238,12 @@ void validate(const PairKinematics<Real>& k) {
     detail::throw_invalid("centre distance |position_j - position_i|", distance, "m", "must be > 0");
 }
 
+/// A host's time step: finite and >= 0 ("dt", s).
+template <class Real>
+void validate_time_step(Real dt) {
+  detail::require_non_negative("dt", dt, "s");
+}
+
 /// Model::step with every input checked first (parameters, state, kinematics, dt >= 0 finite):
 /// for hosts that take input from outside. Kernels in a host's loop call Model::step directly.
 /// Inputs that pass their checks can still lie beyond the range where the step is representable
@@ -249,7 +255,7 @@ typename Model::StepResult checked_step(const typename Model::Parameters& params
   validate(params);
   validate_state(old);
   validate(kin);
-  detail::require_non_negative("dt", dt, "s");
+  validate_time_step(dt);
   const typename Model::StepResult r = Model::step(params, old, kin, dt, step_index);
   bool finite = true;
   Real bad = Real(0);
@@ -276,6 +282,74 @@ typename Model::StepResult checked_step(const typename Model::Parameters& params
                           "must be finite: the parameters, state, kinematics or dt lie beyond the range where the "
                           "step is representable");
   return r;
+}
+
+/// Model::create_bond with its inputs checked (for input from outside): the state
+/// (validate_state), every bond property finite and >= 0 ("properties.<field>"), E_b
+/// ("youngs_modulus", > 0 with environment updates, which divide by it, >= 0 otherwise).
+template <class Model>
+typename Model::State checked_create_bond(const typename Model::State& state,
+                                          const typename Model::bond_part::Properties& properties,
+                                          typename Model::real_type youngs_modulus) {
+  static_assert(Model::has_bond, "thmc::checked_create_bond needs feature::bond");
+  validate_state(state);
+  const auto& p = properties;
+  detail::require_non_negative("properties.normal_stiffness", p.normal_stiffness, "N/m");
+  detail::require_non_negative("properties.rolling_stiffness", p.rolling_stiffness, "N m/rad");
+  detail::require_non_negative("properties.tensile_resistance", p.tensile_resistance, "N");
+  detail::require_non_negative("properties.compressive_resistance", p.compressive_resistance, "N");
+  detail::require_non_negative("properties.bond_radius", p.bond_radius, "m");
+  if constexpr (Model::has_environment_updates)
+    detail::require_positive("youngs_modulus", youngs_modulus, "Pa");
+  else
+    detail::require_non_negative("youngs_modulus", youngs_modulus, "Pa");
+  return Model::create_bond(state, properties, youngs_modulus);
+}
+
+/// Model::update_environment with its inputs checked: the state, E_b > 0 and the strengths >= 0
+/// ("hydrate.<field>").
+template <class Model>
+typename Model::State checked_update_environment(const typename Model::State& state,
+                                                 const typename Model::bond_part::Environment& hydrate) {
+  static_assert(Model::has_environment_updates, "thmc::checked_update_environment needs feature::environment_updates");
+  validate_state(state);
+  detail::require_positive("hydrate.youngs_modulus", hydrate.youngs_modulus, "Pa");
+  detail::require_non_negative("hydrate.compressive_strength", hydrate.compressive_strength, "Pa");
+  detail::require_non_negative("hydrate.tensile_strength", hydrate.tensile_strength, "Pa");
+  return Model::update_environment(state, hydrate);
+}
+
+/// Model::stiffness with its inputs checked: the state, radii > 0 and a finite gap (the
+/// parameters are validated once, by validate(params), as for every entry).
+template <class Model>
+ContactStiffness<typename Model::real_type> checked_stiffness(const typename Model::Parameters& params,
+                                                              const typename Model::State& state,
+                                                              typename Model::real_type radius_i,
+                                                              typename Model::real_type radius_j,
+                                                              typename Model::real_type gap) {
+  validate_state(state);
+  detail::require_positive("radius_i", radius_i, "m");
+  detail::require_positive("radius_j", radius_j, "m");
+  detail::require_finite("gap", gap, "m");
+  return Model::stiffness(params, state, radius_i, radius_j, gap);
+}
+
+/// pair_critical_time_step with its inputs checked: stiffnesses >= 0 ("stiffness.<field>"), masses
+/// and moments of inertia > 0, levers >= 0 ("mass_i", "inertia_i", "lever_i", and _j).
+template <class Real>
+Real checked_pair_critical_time_step(const ContactStiffness<Real>& k, const BodyInertia<Real>& i,
+                                     const BodyInertia<Real>& j) {
+  detail::require_non_negative("stiffness.normal", k.normal, "N/m");
+  detail::require_non_negative("stiffness.shear", k.shear, "N/m");
+  detail::require_non_negative("stiffness.rolling", k.rolling, "N m/rad");
+  detail::require_non_negative("stiffness.twisting", k.twisting, "N m/rad");
+  detail::require_positive("mass_i", i.mass, "kg");
+  detail::require_positive("inertia_i", i.inertia, "kg m^2");
+  detail::require_non_negative("lever_i", i.lever, "m");
+  detail::require_positive("mass_j", j.mass, "kg");
+  detail::require_positive("inertia_j", j.inertia, "kg m^2");
+  detail::require_non_negative("lever_j", j.lever, "m");
+  return pair_critical_time_step(k, i, j);
 }
 
 }  // namespace thmc

@@ -78,6 +78,20 @@ THMC_HD THMC_INLINE ParticleStiffness<L> particle_stiffness(const ParticleParame
   return {kn, ks, L(Real(0.25)) * kn * Rc * Rc, L(Real(0.5)) * ks * Rc * Rc, Rc};
 }
 
+/// Checked particle_stiffness: radii > 0, every result finite (radii near the largest double
+/// overflow K_np = 2 E_p R). The parameters are validated once, by validate(params).
+template <class Real>
+ParticleStiffness<Real> checked_particle_stiffness(const ParticleParameters<Real>& p, Real radius_i, Real radius_j) {
+  detail::require_positive("radius_i", radius_i, "m");
+  detail::require_positive("radius_j", radius_j, "m");
+  const ParticleStiffness<Real> k = particle_stiffness(p, radius_i, radius_j);
+  return {detail::finite_result("particle_stiffness (normal)", k.normal),
+          detail::finite_result("particle_stiffness (shear)", k.shear),
+          detail::finite_result("particle_stiffness (rolling)", k.rolling),
+          detail::finite_result("particle_stiffness (twisting)", k.twisting),
+          detail::finite_result("particle_stiffness (contact_radius)", k.contact_radius)};
+}
+
 /// Scales v so that |v| <= cap (Coulomb-type slider), in the lanes of `active` (the others'
 /// results are left to the caller to drop). cap >= 0. A block with no active lane at its cap
 /// (the usual case: no sliding) skips the division and the root.

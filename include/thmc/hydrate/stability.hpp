@@ -160,6 +160,15 @@ Stability<Real> stability(Real temperature, Real pressure, Real salinity,
   return s;
 }
 
+/// Pressure on the Zone I / II boundary at T [K] and w [wt%] (Pa). Checked: T > 0, w in range,
+/// and a finite result (exp overflows for T near 0).
+template <class Real>
+Real zone_boundary_pressure(Real temperature, Real salinity) {
+  detail::require_positive("temperature T", temperature, "K");
+  detail::require_salinity(salinity);
+  return detail::finite_result("zone_boundary_pressure", unchecked::zone_boundary_pressure(temperature, salinity));
+}
+
 /// Stability distance L [-] (eqs. 21/22). Checked.
 template <class Real>
 Real stability_distance(Real temperature, Real pressure, Real salinity,

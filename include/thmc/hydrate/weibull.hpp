@@ -86,6 +86,13 @@ void require_size_effect(const SizeEffect<Real>& effect) {
 }
 }  // namespace detail
 
+/// Validates a size-effect choice (alpha > 0 for a constant; the Weibull parameters positive),
+/// naming the field: what a host calls before using one.
+template <class Real>
+void validate(const SizeEffect<Real>& effect) {
+  detail::require_size_effect(effect);
+}
+
 /// Reference cylinder volume, 50 mm x 75 mm [m^3].
 template <class Real = double>
 Real reference_cylinder_volume() {

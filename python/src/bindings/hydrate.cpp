@@ -14,7 +14,7 @@ SizeEffect parse_size_effect(py::handle obj) {
   if (obj.is_none()) return SizeEffect{};
   if (py::isinstance<SizeEffect>(obj)) {
     const SizeEffect effect = obj.cast<SizeEffect>();
-    thmc::detail::require_size_effect(effect);
+    thmc::validate(effect);
     return effect;
   }
   return thmc::constant_size_effect(real_scalar(obj, "size_effect"));
@@ -96,13 +96,8 @@ void init_hydrate(py::module_& m) {
   m.def(
       "zone_boundary_pressure",
       [](py::object T, py::object w) {
-        return map_reals<2>({T, w}, A2{"T", "w"}, [](const std::array<double, 2>& x) {
-          thmc::detail::require_positive("temperature T", x[0], "K");
-          thmc::detail::require_salinity(x[1]);
-          // exp(k (T0/T - f)) overflows for T near 0: an error, not a silent inf
-          return thmc::detail::finite_result("zone_boundary_pressure",
-                                             thmc::unchecked::zone_boundary_pressure(x[0], x[1]));
-        });
+        return map_reals<2>({T, w}, A2{"T", "w"},
+                            [](const std::array<double, 2>& x) { return thmc::zone_boundary_pressure(x[0], x[1]); });
       },
       doc("Pressure on the Zone I / Zone II boundary (the bisector of the kink of eq. 18) at T [K] [Pa]; inside "
           "the stability field only where T < T0(w).",
@@ -288,7 +283,7 @@ void init_hydrate(py::module_& m) {
              e.alpha = alpha;
              e.weibull_modulus = weibull_modulus;
              e.reference_volume = reference_volume;
-             thmc::detail::require_size_effect(e);
+             thmc::validate(e);
              return e;
            }),
            py::arg("kind") = "constant", py::arg("alpha") = SizeEffect{}.alpha,
@@ -302,7 +297,7 @@ void init_hydrate(py::module_& m) {
       .def_readwrite("weibull_modulus", &SizeEffect::weibull_modulus, "Weibull modulus m [-], used when weibull")
       .def_readwrite("reference_volume", &SizeEffect::reference_volume,
                      "reference volume v_ref [m^3] (default: the 50 x 75 mm cylinder), used when weibull")
-      .def("validate", [](const SizeEffect& e) { thmc::detail::require_size_effect(e); },
+      .def("validate", [](const SizeEffect& e) { thmc::validate(e); },
            "Raises thmc.InvalidArgument if a field is invalid.")
       .def("__repr__",
            [](const SizeEffect& e) {
@@ -326,7 +321,7 @@ void init_hydrate(py::module_& m) {
             e.alpha = t[1].cast<double>();
             e.weibull_modulus = t[2].cast<double>();
             e.reference_volume = t[3].cast<double>();
-            thmc::detail::require_size_effect(e);
+            thmc::validate(e);
             return e;
           }));
   m.def("constant_size_effect", [](double alpha) { return thmc::constant_size_effect(alpha); },

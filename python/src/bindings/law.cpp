@@ -130,7 +130,7 @@ struct Model {
 
   static py::tuple step(const Params& params, py::array states, py::array kin, double dt, std::int64_t step_index) {
     thmc::validate(params);
-    thmc::detail::require_non_negative("dt", dt, "s");
+    thmc::validate_time_step(dt);
     const Broadcast<2> b({std::move(states), std::move(kin)}, {"state", "kinematics"});
     py::array out = new_states(b.shape());
     char* o = static_cast<char*>(out.mutable_data());
@@ -183,19 +183,12 @@ struct Model {
       char* o = static_cast<char*>(out.mutable_data());
       b.run([&](ssize i, const std::array<const char*, K + 2>& p) {
         const State s = read(p[0]);
-        thmc::validate_state(s);
         thmc::BondProperties<double> bp{};
         for (std::size_t k = 0; k < K; ++k) {
           const double x = load(p[k + 1]);
-          thmc::detail::require_non_negative(fields[k].argument.c_str(), x, fields[k].unit.c_str());
           std::memcpy(reinterpret_cast<char*>(&bp) + fields[k].offset, &x, sizeof x);
         }
-        const double E = load(p[K + 1]);
-        if constexpr (M::has_environment_updates)
-          thmc::detail::require_positive("youngs_modulus", E, "Pa");
-        else
-          thmc::detail::require_non_negative("youngs_modulus", E, "Pa");
-        const State r = M::create_bond(s, bp, E);
+        const State r = thmc::checked_create_bond<M>(s, bp, load(p[K + 1]));
         std::memcpy(o + i * ssize(sizeof(State)), static_cast<const void*>(&r), sizeof(State));
       });
       return out;
@@ -218,16 +211,11 @@ struct Model {
       py::array out = new_states(b.shape());
       char* o = static_cast<char*>(out.mutable_data());
       b.run([&](ssize i, const std::array<const char*, 4>& p) {
-        const State s = read(p[0]);
-        thmc::validate_state(s);
         thmc::HydrateProperties<double> h{};
         h.youngs_modulus = load(p[1]);
         h.compressive_strength = load(p[2]);
         h.tensile_strength = load(p[3]);
-        thmc::detail::require_positive("hydrate.youngs_modulus", h.youngs_modulus, "Pa");
-        thmc::detail::require_non_negative("hydrate.compressive_strength", h.compressive_strength, "Pa");
-        thmc::detail::require_non_negative("hydrate.tensile_strength", h.tensile_strength, "Pa");
-        const State r = M::update_environment(s, h);
+        const State r = thmc::checked_update_environment<M>(read(p[0]), h);
         std::memcpy(o + i * ssize(sizeof(State)), static_cast<const void*>(&r), sizeof(State));
       });
       return out;
@@ -258,13 +246,8 @@ struct Model {
       o[k] = out[k].mutable_data();
     }
     b.run([&](ssize i, const std::array<const char*, 4>& p) {
-      const State s = read(p[0]);
-      thmc::validate_state(s);
-      const double r_i = load(p[1]), r_j = load(p[2]), g = load(p[3]);
-      thmc::detail::require_positive("radius_i", r_i, "m");
-      thmc::detail::require_positive("radius_j", r_j, "m");
-      thmc::detail::require_finite("gap", g, "m");
-      const thmc::ContactStiffness<double> k = M::stiffness(params, s, r_i, r_j, g);
+      const thmc::ContactStiffness<double> k =
+          thmc::checked_stiffness<M>(params, read(p[0]), load(p[1]), load(p[2]), load(p[3]));
       o[0][i] = k.normal;
       o[1][i] = k.shear;
       o[2][i] = k.rolling;
@@ -560,15 +543,12 @@ void init_law(py::module_& m) {
         }
         b.run([&](ssize i, const std::array<const char*, 2>& p) {
           const double r_i = load(p[0]), r_j = load(p[1]);
-          thmc::detail::require_positive("radius_i", r_i, "m");
-          thmc::detail::require_positive("radius_j", r_j, "m");
-          const thmc::ParticleStiffness<double> k = thmc::particle_stiffness(particle, r_i, r_j);
-          // radii near the largest double overflow K_np = 2 E_p R: an error, not a silent inf
-          o[0][i] = thmc::detail::finite_result("particle_stiffness (normal)", k.normal);
-          o[1][i] = thmc::detail::finite_result("particle_stiffness (shear)", k.shear);
-          o[2][i] = thmc::detail::finite_result("particle_stiffness (rolling)", k.rolling);
-          o[3][i] = thmc::detail::finite_result("particle_stiffness (twisting)", k.twisting);
-          o[4][i] = thmc::detail::finite_result("particle_stiffness (contact_radius)", k.contact_radius);
+          const thmc::ParticleStiffness<double> k = thmc::checked_particle_stiffness(particle, r_i, r_j);
+          o[0][i] = k.normal;
+          o[1][i] = k.shear;
+          o[2][i] = k.rolling;
+          o[3][i] = k.twisting;
+          o[4][i] = k.contact_radius;
         });
         const bool sc = b.scalar();
         return make_result("ParticleStiffness", finish(out[0], sc), finish(out[1], sc), finish(out[2], sc),
@@ -597,22 +577,11 @@ void init_law(py::module_& m) {
         py::array_t<double> out = output<double>(b.shape());
         double* o = out.mutable_data();
         b.run([&](ssize i, const std::array<const char*, 10>& p) {
-          static const char* const names[10] = {"stiffness.normal", "stiffness.shear", "stiffness.rolling",
-                                                "stiffness.twisting", "mass_i", "inertia_i", "lever_i",
-                                                "mass_j", "inertia_j", "lever_j"};
-          static const char* const units[10] = {"N/m", "N/m", "N m/rad", "N m/rad", "kg", "kg m^2", "m",
-                                                "kg", "kg m^2", "m"};
           double x[10];
-          for (int k = 0; k < 10; ++k) {
-            x[k] = load(p[static_cast<std::size_t>(k)]);
-            if (k == 4 || k == 5 || k == 7 || k == 8)
-              thmc::detail::require_positive(names[k], x[k], units[k]);
-            else
-              thmc::detail::require_non_negative(names[k], x[k], units[k]);
-          }
-          const thmc::ContactStiffness<double> k{x[0], x[1], x[2], x[3]};
-          o[i] = thmc::pair_critical_time_step(k, thmc::BodyInertia<double>{x[4], x[5], x[6]},
-                                               thmc::BodyInertia<double>{x[7], x[8], x[9]});
+          for (std::size_t k = 0; k < 10; ++k) x[k] = load(p[k]);
+          o[i] = thmc::checked_pair_critical_time_step(thmc::ContactStiffness<double>{x[0], x[1], x[2], x[3]},
+                                                       thmc::BodyInertia<double>{x[4], x[5], x[6]},
+                                                       thmc::BodyInertia<double>{x[7], x[8], x[9]});
         });
         return finish(out, b.scalar());
       },
