@@ -58,10 +58,6 @@ void for_each_field_of(Visitor&& visit, First& first, Rest&... rest) {
 }
 
 namespace detail {
-/// `To` with the constness of `From` (for visiting a base of a const or non-const state).
-template <class From, class To>
-using same_const_t = std::conditional_t<std::is_const_v<From>, const To, To>;
-
 template <class T>
 THMC_HD inline void negate_field(T& v) noexcept {
   if constexpr (std::is_floating_point_v<T>) v = -v;

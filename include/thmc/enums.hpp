@@ -77,4 +77,14 @@ E parse_enum(const char* parameter, std::string_view name) {
   return v;
 }
 
+namespace detail {
+/// Throws thmc::invalid_argument naming `parameter` unless v is a named value of E ("must be a, b
+/// or c"): for enum arguments a caller may have cast from an integer.
+template <class E>
+void require_named(const char* parameter, E v) {
+  if (to_string(v)[0] == '?')
+    throw_invalid(parameter, static_cast<long double>(static_cast<int>(v)), "", "must be " + enum_names<E>());
+}
+}  // namespace detail
+
 }  // namespace thmc

@@ -138,7 +138,7 @@ struct ContactLaw {
     return Real(0);
   }
   /// The damping ratio of the pair's modes (0 without damping): the argument of
-  /// damped_critical_time_step (contact/timestep.hpp).
+  /// pair_critical_time_step(k, body_i, body_j, ratio) (contact/timestep.hpp).
   static Real damping_ratio(const Parameters& params) noexcept { return Damping::damping_ratio(params); }
 
   /// Total stiffnesses of the contact in its current state (particle part while the spheres

@@ -6,7 +6,7 @@
 // 2 E* a, 8 G* a for Hertz-Mindlin: the Tsuji et al. (1992) dashpot c ~ delta^(1/4)). Both give a
 // restitution coefficient that does not depend on the impact velocity, and a damping ratio
 // c / (2 sqrt(m* k)) = gamma / 2 that the critical time step accounts for
-// (damped_critical_time_step). gamma follows from the restitution e asked for:
+// (pair_critical_time_step with a damping ratio, damped_step_factor). gamma follows from the restitution e asked for:
 //   linear:  gamma = 2 beta,  beta = -ln e / sqrt(pi^2 + ln^2 e)      (closed form)
 //   Hertz:   gamma = sqrt(2/3) alpha(e), alpha from y'' = -y^1.5 - alpha y^0.25 y'   (solved once)
 // The dashpot force is not capped (it may pull at the end of an impact, as the closed forms

@@ -133,9 +133,7 @@ struct EmptySlice {
   template <class V, class... S>
   static void visit_fields(V&, S&...) {}
 };
-}  // namespace detail
 
-namespace detail {
 // The part contract (docs/architecture.md), checked by ContactLaw with a message per missing piece.
 template <class P, class = void> struct has_parameters : std::false_type {};
 template <class P> struct has_parameters<P, std::void_t<typename P::Parameters>> : std::true_type {};

@@ -134,12 +134,7 @@ void require_state(Real temperature, Real pressure, Real salinity) {
   require_positive("pressure P", pressure, "Pa");
   require_salinity(salinity);
 }
-inline void require_normalisation(Normalisation normalisation) {
-  if (normalisation != Normalisation::published && normalisation != Normalisation::exact &&
-      normalisation != Normalisation::geometric)
-    throw_invalid("normalisation", static_cast<long double>(static_cast<int>(normalisation)), "",
-                  "must be published, exact or geometric");
-}
+inline void require_normalisation(Normalisation normalisation) { require_named("normalisation", normalisation); }
 }  // namespace detail
 
 /// Zone of (T [K], P [Pa], w [wt%]). Checked.

@@ -230,12 +230,7 @@ void require_strength_inputs(Real temperature, Real pressure, Real salinity, Rea
   require_positive("alpha_s", alpha_s, "");
   require_normalisation(normalisation);
 }
-inline void require_tensile_solver(TensileSolver solver) {
-  if (solver != TensileSolver::closed_form && solver != TensileSolver::newton &&
-      solver != TensileSolver::bisection && solver != TensileSolver::brent)
-    throw_invalid("tensile solver", static_cast<long double>(static_cast<int>(solver)), "",
-                  "must be closed_form, newton, bisection or brent");
-}
+inline void require_tensile_solver(TensileSolver solver) { require_named("tensile solver", solver); }
 }  // namespace detail
 
 /// omega(xi) [-] (Wright omega, W0(e^xi)). Checked.

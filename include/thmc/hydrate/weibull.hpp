@@ -81,7 +81,7 @@ void require_size_effect(const SizeEffect<Real>& effect) {
     require_positive("size_effect.reference_volume", effect.reference_volume, "m^3");
   } else {
     throw_invalid("size_effect.kind", static_cast<long double>(static_cast<int>(effect.kind)), "",
-                  "must be constant or weibull");
+                  "must be " + enum_names<SizeEffectKind>());
   }
 }
 }  // namespace detail

@@ -33,7 +33,6 @@ struct LaneTraits {
   THMC_HD static L sqrt(const L& x) noexcept { return std::sqrt(x); }
   THMC_HD static L fabs(const L& x) noexcept { return std::fabs(x); }
   THMC_HD static L copysign(const L& magnitude, const L& sign) noexcept { return std::copysign(magnitude, sign); }
-  THMC_HD static L sin(const L& x) noexcept { return std::sin(x); }
   THMC_HD static scalar get(const L& v, std::size_t) noexcept { return v; }
   THMC_HD static void set(L& v, std::size_t, scalar x) noexcept { v = x; }
   template <class T>
