@@ -96,7 +96,7 @@ double energy_drift(long steps) {
   typename M::State s = M::create_bond(typename M::State{}, bond);
   V xi{0, 0, 0}, xj{Real(2e-4 + 2e-6), 0, 0};
   V vi{}, vj{Real(1e-2), Real(5e-3), Real(-3e-3)}, wi{Real(20), Real(-10), 0}, wj{0, Real(15), Real(30)};
-  const Real nu = p.bond_poisson_ratio;
+  const Real nu = p.bond.poisson_ratio;
   const Real ks = thmc::unchecked::bond_shear_stiffness(bond.normal_stiffness, nu);
   const Real kt = thmc::unchecked::bond_twisting_stiffness(bond.rolling_stiffness, nu);
   const auto dt_crit = thmc::pair_critical_time_step(M::stiffness(p, s, r, r, Real(2e-6)),

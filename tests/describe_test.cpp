@@ -387,8 +387,7 @@ TEST(ParameterTables, NamesAreUniqueAndTheDefaultsAreValid) {
         {"particle.youngs_modulus", "particle.stiffness_ratio", "particle.rolling_coefficient",
          "particle.crushing_coefficient", "particle.friction"});
   check(thmc::BondParameters<double>{},
-        {"bond.radius_multiplier", "bond.critical_slenderness", "bond.slenderness_floor"});
-  check(thmc::ContactParameters<double>{}, {"bond_poisson_ratio"});
+        {"bond.radius_multiplier", "bond.critical_slenderness", "bond.slenderness_floor", "bond.poisson_ratio"});
   check(thmc::HertzMindlinParameters<double>{},
         {"particle.youngs_modulus", "particle.poisson_ratio", "particle.rolling_coefficient",
          "particle.crushing_coefficient", "particle.friction"});
@@ -430,35 +429,41 @@ TEST(ParameterTables, BondParametersOutOfRangeAndNaN) {
            {"bond.critical_slenderness", -1e-3, "must be >= 0"},
            {"bond.critical_slenderness", nan, "must be finite"},
            {"bond.slenderness_floor", 0.0, "must be > 0"},
+           {"bond.poisson_ratio", 0.6, "must be in (-1, 0.5]"},
+           {"bond.poisson_ratio", -1.0, "must be in (-1, 0.5]"},
+           {"bond.poisson_ratio", nan, "must be finite"},
        })
     expect_rejected<P>(b);
   P edge{};
   edge.radius_multiplier = 1.0;
   edge.critical_slenderness = 0.0;
+  edge.poisson_ratio = 0.5;
   EXPECT_NO_THROW(thmc::validate(edge));
 }
 
-TEST(ParameterTables, ContactParametersNameTheBondPoissonRatioAndTheParticleFields) {
+TEST(ParameterTables, ContactParametersNameEachPartsFields) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   using P = thmc::ContactParameters<double>;
-  for (const BadValue& b : std::vector<BadValue>{
-           {"bond_poisson_ratio", 0.6, "must be in (-1, 0.5]"},
-           {"bond_poisson_ratio", -1.0, "must be in (-1, 0.5]"},
-           {"bond_poisson_ratio", nan, "must be finite"},
-       })
-    expect_rejected<P>(b);
+  // The bond part's table through the composed parameters: the whole message (parameter, shortest
+  // value, requirement).
   P p{};
-  p.bond_poisson_ratio = 0.5;
+  p.bond.poisson_ratio = 0.5;
   EXPECT_NO_THROW(thmc::validate(p));
-  // The whole message: parameter, shortest value, requirement.
-  p.bond_poisson_ratio = 0.6;
+  p.bond.poisson_ratio = 0.6;
   try {
     thmc::validate(p);
     ADD_FAILURE() << "no exception";
   } catch (const thmc::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "thmc: invalid bond_poisson_ratio = 0.6 (must be in (-1, 0.5])");
+    EXPECT_STREQ(e.what(), "thmc: invalid bond.poisson_ratio = 0.6 (must be in (-1, 0.5])");
     EXPECT_EQ(static_cast<double>(e.value()), 0.6);
   }
+  // A law without a bond part has no bond parameters; the full ones convert to it.
+  using ParticleOnlyParameters = thmc::ContactModel<double, thmc::feature::particle_only>::Parameters;
+  static_assert(sizeof(ParticleOnlyParameters) == sizeof(thmc::ParticleParameters<double>));
+  P full{};
+  full.particle.friction = 0.3;
+  const ParticleOnlyParameters converted = full;
+  EXPECT_EQ(converted.particle.friction, 0.3);
   // The particle part's table is checked through the composed parameters, with its prefix.
   P q{};
   q.particle.friction = nan;

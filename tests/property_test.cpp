@@ -296,7 +296,8 @@ std::string run_case(Random& r, Counts& counts, bool exact_mirror) {
 
   typename Model::Parameters params{};
   randomise(params.particle, r);
-  params.bond_poisson_ratio = Real(r.uniform(-0.9, 0.5));
+  const Real poisson_ratio = Real(r.uniform(-0.9, 0.5));  // drawn for every model: the same random sequence
+  if constexpr (Model::has_bond) params.bond.poisson_ratio = poisson_ratio;
   try {
     thmc::validate(params);
   } catch (const std::exception& e) {

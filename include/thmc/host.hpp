@@ -50,20 +50,30 @@ bool form_bond(typename Model::State& state, Real r1, Real r2, Real gap, const B
   return true;
 }
 
-/// What happened to a bond in one step.
-template <class Real>
+/// What happened to a bond in one step (its mode from the bond part's failure criterion).
+template <class Real, class Criterion = EllipticEnvelope>
 struct BondEvent {
-  bool broke = false;          ///< intact before the step, broken after it
-  FailureSide side{};          ///< valid when broke
-  FailureTerm term{};          ///< valid when broke
-  Real normal_force = Real(0); ///< F_n,b (N, compression > 0) before the step: its sign tells tension from compression
+  bool broke = false;                ///< intact before the step, broken after it
+  typename Criterion::Side side{};   ///< valid when broke
+  typename Criterion::Term term{};   ///< valid when broke
+  Real normal_force = Real(0);       ///< F_n,b (N, compression > 0) before the step: its sign tells tension from compression
 };
+
+namespace detail {
+template <class Bond, class = void> struct criterion_of { using type = EllipticEnvelope; };
+template <class Bond> struct criterion_of<Bond, std::void_t<typename Bond::Criterion>> {
+  using type = typename Bond::Criterion;
+};
+}  // namespace detail
+/// The failure criterion of a law's bond part (EllipticEnvelope for a law without one).
+template <class Model>
+using criterion_of = typename detail::criterion_of<typename Model::bond_part>::type;
 
 /// The event between the state before a step and the state after it.
 template <class Model>
 THMC_HD auto bond_event(const typename Model::State& before, const typename Model::State& after) noexcept {
   using Real = std::remove_cv_t<std::remove_reference_t<decltype(before.normal.x)>>;
-  BondEvent<Real> e;
+  BondEvent<Real, criterion_of<Model>> e;
   if constexpr (Model::has_bond) {
     e.broke = before.bond_status == BondStatus::intact && after.bond_status == BondStatus::broken;
     if (e.broke) {
@@ -75,42 +85,52 @@ THMC_HD auto bond_event(const typename Model::State& before, const typename Mode
   return e;
 }
 
-/// Broken bonds by envelope side and dominant term (eq. 5), and by the sign of F_n,b before failure.
-struct BreakageCounts {
-  static constexpr std::size_t sides = enum_count<FailureSide>();
-  static constexpr std::size_t terms = enum_count<FailureTerm>();
-  static constexpr std::size_t modes = sides * terms;  ///< failure modes: side x term (8)
+/// Broken bonds by failure mode (side x term of the criterion's tables; eq. 5: 2 x 4), and by the
+/// sign of F_n,b before failure.
+template <class Criterion>
+struct BreakageCountsOf {
+  using Side = typename Criterion::Side;
+  using Term = typename Criterion::Term;
+  static constexpr std::size_t sides = enum_count<Side>();
+  static constexpr std::size_t terms = enum_count<Term>();
+  static constexpr std::size_t modes = sides * terms;  ///< failure modes: side x term
 
-  std::int64_t by_mode[sides][terms] = {};  ///< [FailureSide][FailureTerm]
+  std::int64_t by_mode[sides][terms] = {};  ///< [Side][Term]
   std::int64_t compressed = 0;              ///< broken while F_n,b > 0
 
   /// Mode k (0 .. modes - 1, side-major: the order of by_mode) and its name ("tension_shear").
-  static constexpr FailureSide side_of(std::size_t k) noexcept { return EnumTable<FailureSide>::values[k / terms].value; }
-  static constexpr FailureTerm term_of(std::size_t k) noexcept { return EnumTable<FailureTerm>::values[k % terms].value; }
+  static constexpr Side side_of(std::size_t k) noexcept { return EnumTable<Side>::values[k / terms].value; }
+  static constexpr Term term_of(std::size_t k) noexcept { return EnumTable<Term>::values[k % terms].value; }
   static std::string mode_name(std::size_t k) {
     return std::string(to_string(side_of(k))) + "_" + to_string(term_of(k));
   }
   std::int64_t mode(std::size_t k) const noexcept { return by_mode[k / terms][k % terms]; }
 
   template <class Real>
-  void add(const BondEvent<Real>& e) noexcept {
+  void add(const BondEvent<Real, Criterion>& e) noexcept {
     if (!e.broke) return;
     ++by_mode[static_cast<int>(e.side)][static_cast<int>(e.term)];
     compressed += e.normal_force > Real(0);
   }
-  std::int64_t on_side(FailureSide s) const noexcept {
+  std::int64_t on_side(Side s) const noexcept {
     std::int64_t n = 0;
     for (std::int64_t c : by_mode[static_cast<int>(s)]) n += c;
     return n;
   }
-  std::int64_t total() const noexcept { return on_side(FailureSide::tension) + on_side(FailureSide::compression); }
-  BreakageCounts& operator+=(const BreakageCounts& o) noexcept {
+  std::int64_t total() const noexcept {
+    std::int64_t n = 0;
+    for (std::size_t k = 0; k < modes; ++k) n += mode(k);
+    return n;
+  }
+  BreakageCountsOf& operator+=(const BreakageCountsOf& o) noexcept {
     for (std::size_t s = 0; s < sides; ++s)
       for (std::size_t t = 0; t < terms; ++t) by_mode[s][t] += o.by_mode[s][t];
     compressed += o.compressed;
     return *this;
   }
 };
+/// The breakage counts of eq. 5 (EllipticEnvelope: 2 sides x 4 terms).
+using BreakageCounts = BreakageCountsOf<EllipticEnvelope>;
 
 /// Sums of f (x) l over contacts (eq. 25, N m), split into the bond part and the grain part;
 /// divide by the volume for the stress. Components xx, yy, zz, xy, xz, yz; tension negative

@@ -39,7 +39,8 @@ struct ContactLaw {
   using particle_part = Particle;
   using bond_part = Bond;
   using damping_part = Damping;
-  using Parameters = ContactParametersOf<Real, typename Particle::Parameters, typename Damping::Parameters>;
+  using Parameters =
+      ContactParametersOf<typename Particle::Parameters, typename Bond::Parameters, typename Damping::Parameters>;
 
   static constexpr bool has_rolling = Particle::has_rolling;
   static constexpr bool has_twisting = Particle::has_twisting;
@@ -253,9 +254,10 @@ using law_for = ContactLaw<Real, Particle, typename bond_part_for<Real, Features
                            std::conditional_t<(Features & feature::damping) != 0, ViscousDamping<Real>, NoDamping<Real>>>;
 }  // namespace detail
 
-/// Run-constant parameters of the Table 2 law (linear grains), validated once with validate().
+/// Run-constant parameters of the Table 2 law (linear grains and the hydrate bond), validated once
+/// with validate(): `particle` (ParticleParameters) and `bond` (BondParameters).
 template <class Real>
-using ContactParameters = ContactParametersOf<Real, ParticleParameters<Real>>;
+using ContactParameters = ContactParametersOf<ParticleParameters<Real>, BondParameters<Real>>;
 
 /// The paper's law (Table 2): linear grains (LinearParticle) and, with feature::bond, the hydrate
 /// bond (HydrateBond). `ParticleTemplate` puts the bond on another grain law, e.g.

@@ -292,9 +292,10 @@ class Harness:
                    "bogus"][g.rng.integers(6)]
             return "ParticleParameters", (lambda: thmc.ParticleParameters(**{key: value}).validate()), ({key: value},)
         if c == 1:
-            return "ContactParameters", (lambda: thmc.ContactParameters(bond_poisson_ratio=value).validate()), (value,)
+            return "ContactParameters", (lambda: thmc.ContactParameters(
+                bond=thmc.BondParameters(poisson_ratio=value)).validate()), (value,)
         if c == 2:
-            key = ["radius_multiplier", "critical_slenderness", "slenderness_floor"][g.rng.integers(3)]
+            key = ["radius_multiplier", "critical_slenderness", "slenderness_floor", "poisson_ratio"][g.rng.integers(4)]
             return "BondParameters", (lambda: thmc.BondParameters(**{key: value}).validate()), ({key: value},)
         if c == 3:
             kind = ["constant", "weibull", "power", thmc.SizeEffectKind.weibull, 5][g.rng.integers(5)]
@@ -370,7 +371,7 @@ class Harness:
                 params = thmc.ContactParameters(
                     particle=thmc.ParticleParameters(youngs_modulus=float(g.plausible(1e6, 1e11)),
                                                      friction=float(g.plausible(0.0, 1.0))),
-                    bond_poisson_ratio=float(g.plausible(-0.9, 0.5)))
+                    bond=thmc.BondParameters(poisson_ratio=float(g.plausible(-0.9, 0.5))))
             except ALLOWED:
                 pass
         c = g.rng.integers(9)

@@ -79,7 +79,7 @@ CASES = [
     # contact law parameters
     (lambda: thmc.ParticleParameters(friction=-0.1), "particle.friction", -0.1),
     (lambda: thmc.ParticleParameters(youngs_modulus=nan), "particle.youngs_modulus", nan),
-    (lambda: thmc.ContactParameters(bond_poisson_ratio=0.7), "bond_poisson_ratio", 0.7),
+    (lambda: thmc.ContactParameters(bond=thmc.BondParameters(poisson_ratio=0.7)), "bond.poisson_ratio", 0.7),
     (lambda: thmc.contact_state("bonded"), "model", "'bonded'"),
 ]
 

@@ -257,7 +257,7 @@ def test_particle_stiffness_follows_table_2():
 def test_contact_stiffness_sums_the_active_parts():
     props = thmc.bond_properties(1e-4, 1e-4, 1e-6, H)
     bonded = thmc.create_bond(thmc.contact_state("full"), props)
-    nu = PARAMS.bond_poisson_ratio
+    nu = PARAMS.bond.poisson_ratio
     k = thmc.contact_stiffness(PARAMS, bonded, 1e-4, 1e-4, 1e-6)  # apart: bond only
     assert k == (props.normal_stiffness, props.normal_stiffness / (2 * (1 + nu)), props.rolling_stiffness,
                  props.rolling_stiffness / (1 + nu))

@@ -108,7 +108,8 @@ def test_stub_parameter_classes_match_the_runtime(name):
 def test_parameter_docstrings_give_unit_range_and_default(name):
     cls = getattr(thmc, name)
     for attribute in attributes(cls):
-        if attribute == "particle":
+        if attribute in ("particle", "bond"):  # a part's parameters: a class of its own, checked there
+            assert isinstance(getattr(cls(), attribute), getattr(thmc, type(getattr(cls(), attribute)).__name__))
             continue
         doc = getattr(cls, attribute).__doc__
         default = getattr(cls(), attribute)

@@ -98,7 +98,7 @@ TEST(BondPart, ShearAndTwistingStiffnessesFollowPoissonsRatio) {
   k.velocity_i = {0, 1e-3, 0};
   k.angular_velocity_i = {2.0, 0, 0};  // twisting about the normal x
   const auto out = Full::step(p, Full::create_bond(Full::State{}, b), k, dt, 0);
-  const double nu = p.bond_poisson_ratio;
+  const double nu = p.bond.poisson_ratio;
   EXPECT_NEAR(out.state.bond_shear_force.y, -b.normal_stiffness / (2 * (1 + nu)) * 1e-3 * dt, 1e-25);
   EXPECT_NEAR(out.state.bond_twisting_moment, -b.rolling_stiffness / (1 + nu) * 2.0 * dt, 1e-25);
 }
@@ -152,7 +152,7 @@ TEST(BondPart, ShearFailureIsReportedOnTheCompressionSide) {
   EXPECT_EQ(out.state.failure_side, thmc::FailureSide::compression);
   EXPECT_EQ(out.state.failure_term, thmc::FailureTerm::shear);
   // Independent count: the shear force grows by K_sb v dt per step until it reaches R_s.
-  const double ks = b.normal_stiffness / (2 * (1 + p.bond_poisson_ratio));
+  const double ks = b.normal_stiffness / (2 * (1 + p.bond.poisson_ratio));
   const double rs = 0.145 * std::sqrt(4 * (0.01 + 0.03) * (0.05 - 0.03));
   EXPECT_EQ(i, static_cast<int>(std::ceil(rs / (ks * 1.0 * dt))));
 }
@@ -361,7 +361,7 @@ TEST(ContactParameters, ValidationNamesTheField) {
     EXPECT_NE(std::string(e.what()).find("-0.1"), std::string::npos);
   }
   p = defaults();
-  p.bond_poisson_ratio = 0.7;
+  p.bond.poisson_ratio = 0.7;
   EXPECT_THROW(thmc::validate(p), thmc::invalid_argument);
   p = defaults();
   p.particle.youngs_modulus = std::nan("");

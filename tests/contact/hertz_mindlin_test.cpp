@@ -249,9 +249,6 @@ TEST(HertzMindlin, ParameterValidationNamesTheField) {
   HM::Parameters law{};
   law.particle.poisson_ratio = 0.7;
   expect_invalid([&] { thmc::validate(law); }, "particle.poisson_ratio");
-  law = HM::Parameters{};
-  law.bond_poisson_ratio = nan;
-  expect_invalid([&] { thmc::validate(law); }, "bond_poisson_ratio", "must be finite");
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// A library parameter inside Config (thmc::ContactParameters, thmc::BondParameters).
+// A library parameter inside Config (thmc::ContactParameters: its particle and bond parts).
 struct LibraryField {
   std::function<double&(Config&)> ref;
 };
@@ -41,8 +41,7 @@ std::vector<Key> library_keys(const std::string& prefix, Params& (*group)(Config
   return k;
 }
 thmc::ParticleParameters<double>& particle_of(Config& c) { return c.contact.particle; }
-thmc::ContactParameters<double>& contact_of(Config& c) { return c.contact; }
-thmc::BondParameters<double>& bond_of(Config& c) { return c.bond; }
+thmc::BondParameters<double>& bond_of(Config& c) { return c.contact.bond; }
 
 std::vector<Key> make_keys() {
   std::vector<Key> k = {
@@ -116,8 +115,6 @@ std::vector<Key> make_keys() {
   k.insert(at("hydrate.enabled"), grain.begin(), grain.end());
   const std::vector<Key> bond = library_keys("hydrate.", &bond_of, "radius_multiplier");
   k.insert(at("load.final_stress"), bond.begin(), bond.end());
-  const std::vector<Key> contact = library_keys("hydrate.", &contact_of);
-  k.insert(at("load.final_stress"), contact.begin(), contact.end());
   return k;
 }
 

@@ -35,11 +35,11 @@ struct Config {
   double prepare_strain_rate = 50.0;       ///< wall strain rate while the cloud is compacted (1/s)
   double prepare_tolerance = 2e-3;         ///< equilibrium: mean unbalanced / mean contact force (-)
   std::string sample_file;                 ///< start from a prepared sample (thmc_dem test=prepare)
-  // grains and bonds: the library's parameters (paper Table 3 defaults); keys grain.* and
-  // hydrate.bond_poisson_ratio, hydrate.critical_slenderness, hydrate.slenderness_floor come from
-  // the library's parameter tables (names, units, ranges)
+  // grains and bonds: the library's parameters (paper Table 3 defaults); keys grain.* (particle part)
+  // and hydrate.critical_slenderness, hydrate.slenderness_floor, hydrate.poisson_ratio (bond part)
+  // come from the library's parameter tables (names, units, ranges); bond.radius_multiplier is
+  // solved from hydrate.saturation
   thmc::ContactParameters<double> contact{};
-  thmc::BondParameters<double> bond{};     ///< radius_multiplier is solved from hydrate.saturation
   // hydrate
   bool hydrate = true;                     ///< false: pure sand (no bonds)
   double temperature = 278.0;              ///< K

@@ -24,6 +24,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -72,8 +73,28 @@ struct Contact {
   State state;
 };
 
-/// stability: broke with no strength left (its site outside the hydrate stability field, L = 0).
-enum class Fate : std::uint8_t { intact, tension, compression, stability };
+/// What became of a bond: intact (code 0); broken in a mode of the library's failure criterion,
+/// code 1 + its side (eq. 5: 1 tension, 2 compression); or the DEM's own fate, stability (the
+/// last code): broke with no strength left, its site outside the hydrate stability field (L = 0).
+struct Fate {
+  using Side = typename thmc::criterion_of<Model>::Side;
+  static constexpr std::uint8_t sides = std::uint8_t(thmc::enum_count<Side>());
+  static constexpr std::uint8_t count = 2 + sides;  ///< codes 0 .. count - 1
+  std::uint8_t code = 0;
+
+  static constexpr Fate intact() noexcept { return {0}; }
+  static constexpr Fate broken_on(Side s) noexcept { return {std::uint8_t(1 + int(s))}; }
+  static constexpr Fate stability() noexcept { return {std::uint8_t(1 + sides)}; }
+  /// "intact", the side's name from the library's table ("tension"), "stability".
+  static const char* name(std::uint8_t code) noexcept {
+    if (code == 0) return "intact";
+    if (code <= sides) return thmc::EnumTable<Side>::values[code - 1].name;
+    return code == 1 + sides ? "stability" : "unknown";
+  }
+  friend constexpr bool operator==(Fate a, Fate b) noexcept { return a.code == b.code; }
+  friend constexpr bool operator!=(Fate a, Fate b) noexcept { return a.code != b.code; }
+  friend std::ostream& operator<<(std::ostream& o, Fate f) { return o << name(f.code); }
+};
 
 /// A bond created at hydrate formation, and what became of it.
 struct Bond {

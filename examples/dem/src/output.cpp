@@ -325,16 +325,17 @@ void Simulation::write_vtk() const {
   char name[64];
   std::snprintf(name, sizeof name, "/particles_%09lld.vtk", static_cast<long long>(step_));
   write_atomically(dir + name, o.str());
-  // Bonds: one line per bond created at hydrate formation; state 0 intact, 1 broken in tension,
-  // 2 broken in compression, 3 broken with no strength (outside the stability field); term = dominant term of eq. 5 (0 normal, 1 shear, 2 rolling, 3 twisting).
+  // Bonds: one line per bond created at hydrate formation; state = Fate code (0 intact, 1 broken in
+  // tension, 2 in compression, 3 with no strength: outside the stability field); term = the
+  // failure mode's term (eq. 5: 0 normal, 1 shear, 2 rolling, 3 twisting), -1 while intact.
   std::ostringstream b;
   b << "# vtk DataFile Version 3.0\nthmc reference DEM bonds, step " << step_ << "\nASCII\nDATASET POLYDATA\n"
     << pts.str() << "LINES " << bonds_.size() << ' ' << 3 * bonds_.size() << '\n';
   for (const Bond& d : bonds_) b << "2 " << d.i << ' ' << d.j << '\n';
   b << "CELL_DATA " << bonds_.size() << "\nSCALARS state int 1\nLOOKUP_TABLE default\n";
-  for (const Bond& d : bonds_) b << int(d.fate) << '\n';
+  for (const Bond& d : bonds_) b << int(d.fate.code) << '\n';
   b << "SCALARS term int 1\nLOOKUP_TABLE default\n";
-  for (const Bond& d : bonds_) b << (d.fate == Fate::intact ? -1 : int(d.term)) << '\n';
+  for (const Bond& d : bonds_) b << (d.fate == Fate::intact() ? -1 : int(d.term)) << '\n';
   std::snprintf(name, sizeof name, "/bonds_%09lld.vtk", static_cast<long long>(step_));
   write_atomically(dir + name, b.str());
 }

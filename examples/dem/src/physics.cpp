@@ -250,8 +250,7 @@ void Simulation::forces_impl() {
       // A bond with no strength left (its site outside the stability field, L = 0) breaks at its
       // next step whatever its load: a mode of its own, not a side of the envelope.
       const bool no_strength = !(next.bond.compressive_resistance > 0);
-      b.fate = no_strength ? Fate::stability
-                           : event.side == thmc::FailureSide::tension ? Fate::tension : Fate::compression;
+      b.fate = no_strength ? Fate::stability() : Fate::broken_on(event.side);
       b.term = event.term;
       b.step = step_;
       b.normal_force = event.normal_force;

@@ -170,9 +170,9 @@ std::uint64_t record_layout() {
     h.add(e.name);
     h.add(std::uint64_t(reinterpret_cast<const char*>(&(p.particle.*e.member)) - base));
   }
-  for (const auto& e : thmc::parameter_table<thmc::ContactParameters<double>>()) {
+  for (const auto& e : thmc::parameter_table<thmc::BondParameters<double>>()) {
     h.add(e.name);
-    h.add(std::uint64_t(reinterpret_cast<const char*>(&(p.*e.member)) - base));
+    h.add(std::uint64_t(reinterpret_cast<const char*>(&(p.bond.*e.member)) - base));
   }
   return h.value;
 }
@@ -400,7 +400,7 @@ void Simulation::advance(std::int64_t n) {
 
 std::size_t Simulation::form_hydrate() {
   const double rmax = *std::max_element(r_.begin(), r_.end());
-  rebuild_neighbours(2 * cfg_.bond.critical_slenderness * rmax);  // every candidate pair up to lambda = 1
+  rebuild_neighbours(2 * cfg_.contact.bond.critical_slenderness * rmax);  // every candidate pair up to lambda = 1
   std::vector<thmc::ParticlePair<double>> pairs;
   pairs.reserve(contacts_.size());
   auto gap = [&](const Contact& c) { return thmc::surface_gap(x_[c.i], x_[c.j], r_[c.i], r_[c.j]); };
@@ -408,7 +408,7 @@ std::size_t Simulation::form_hydrate() {
   const double void_volume = box_volume() - solid_volume_;
   thmc::RadiusMultiplierResult<double> lam{};
   try {
-    lam = thmc::solve_radius_multiplier(pairs, void_volume, cfg_.saturation, cfg_.bond.critical_slenderness, 1e-4, 200);
+    lam = thmc::solve_radius_multiplier(pairs, void_volume, cfg_.saturation, cfg_.contact.bond.critical_slenderness, 1e-4, 200);
   } catch (const thmc::invalid_argument& e) {
     throw config_error("config: key 'hydrate.saturation' = " + value_of(cfg_, "hydrate.saturation") +
                        " is impossible for this sample: " + e.what());
@@ -421,7 +421,7 @@ std::size_t Simulation::form_hydrate() {
   const double rm = cfg_.mean_radius;
   hydrate_ = scene_hydrate_properties(cfg_, options, weibull_volume(rm, rm, 0.0, lambda_));
   const bool per_bond = cfg_.size_effect == "weibull";  // alpha_s of each bond from its own volume
-  thmc::BondParameters<double> bond = cfg_.bond;
+  thmc::BondParameters<double> bond = cfg_.contact.bond;
   bond.radius_multiplier = lambda_;
   for (Contact& c : contacts_) {
     const thmc::HydrateProperties<double> h =
@@ -429,7 +429,7 @@ std::size_t Simulation::form_hydrate() {
     if (!thmc::form_bond<Model>(c.state, r_[c.i], r_[c.j], gap(c), bond, h)) continue;
     c.bond = std::int32_t(bonds_.size());
     c.active = 1;
-    bonds_.push_back(Bond{c.i, c.j, Fate::intact, thmc::FailureTerm::normal, -1, 0.0});
+    bonds_.push_back(Bond{c.i, c.j, Fate::intact(), thmc::FailureTerm::normal, -1, 0.0});
   }
   update_time_step();
   return bonds_.size();

@@ -301,7 +301,7 @@ TEST(Pair, StretchedBondPullsWithItsStiffnessAndBreaksInTension) {
   }
   EXPECT_NEAR(broke_at, predicted, 1);
   ASSERT_EQ(sim.bonds().size(), 1u);
-  EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::tension);
+  EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::broken_on(thmc::FailureSide::tension));
   EXPECT_LT(sim.bonds()[0].normal_force, 0.0);
   EXPECT_EQ(sim.forces()[0].x, 0.0);  // no debris: the separated pair carries nothing
 }

@@ -226,7 +226,7 @@ TEST(EnvironmentPair, BondUnderLoadFailsOnTheStepItsStrengthDropsBelowTheLoad) {
     EXPECT_NEAR(held / load, 1.0, 1e-6);
     EXPECT_EQ(broke, predicted) << "load " << share << " R_nt(10 MPa); predicted at P = "
                                 << points[std::size_t(predicted)][1] << " Pa";
-    EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::tension);  // strength left: a side of the envelope
+    EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::broken_on(thmc::FailureSide::tension));  // strength left: a side of the envelope
     EXPECT_EQ(sim.forces()[0].x, 0.0);
     // The same load on a path that stops one point short of the prediction: it survives.
     Simulation inside = bonded_pair(r, make_path({points.begin(), points.begin() + predicted}).text);
@@ -253,7 +253,7 @@ TEST(EnvironmentPair, UnloadedBondFailsAtOnceOutsideTheStabilityField) {
   EXPECT_NE(thmc::stability_zone(points[std::size_t(outside) - 1][0], 10e6, 0.0), thmc::Zone::III);
   Simulation sim = bonded_pair(r, path.text);
   EXPECT_EQ(walk(sim, r, 0.0, points.size()), outside);  // zero load: only L = 0 breaks it
-  EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::stability);
+  EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::stability());
   EXPECT_EQ(sim.environment().broken_stability, 1);
   EXPECT_EQ(sim.environment().stable_bonds, 0);
 }
@@ -298,7 +298,7 @@ TEST(EnvironmentPair, BondOutsideTheFieldDissociatesAtTheKimBishnoiRate) {
   for (std::size_t k = 0; k < times.size() && predicted < 0; ++k)
     if (r0 - v * times[k] <= 0) predicted = int(k);
   EXPECT_EQ(broke, predicted);
-  EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::stability);
+  EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::stability());
 }
 #endif
 
@@ -402,7 +402,7 @@ TEST_F(EnvironmentSample, PressureGradientTakesOnlyTheLowSitesOutOfTheField) {
   for (const dem::Bond& b : s.bonds()) {
     const double z = 0.5 * (s.positions()[b.i].z + s.positions()[b.j].z);
     below += z < z_eq;
-    if (b.fate == dem::Fate::stability) {
+    if (b.fate == dem::Fate::stability()) {
       ++stability;
       stability_above += z > z_eq + 0.1 * c.mean_radius;  // sites move a little after they broke
     }

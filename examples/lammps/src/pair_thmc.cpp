@@ -38,8 +38,8 @@ const std::ptrdiff_t bond_status_offset = [] {
 
 thmc::Vec3<double> vec(const double *a) { return {a[0], a[1], a[2]}; }
 
-// pair_coeff keywords, in restart-file order: the library's parameter tables (particle, contact,
-// bond), so names, units and ranges are the library's.
+// pair_coeff keywords, in restart-file order: the library's parameter tables of the law's parts
+// (particle, bond), so names, units and ranges are the library's.
 struct Coeff {
   std::string name;
   std::function<double &(PairThmc::TypePair &)> field;
@@ -52,13 +52,9 @@ const std::vector<Coeff> &coeffs_table() {
       const auto m = e.member;
       v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.contact.particle.*m; }});
     }
-    for (const auto &e : thmc::parameter_table<thmc::ContactParameters<double>>()) {
-      const auto m = e.member;
-      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.contact.*m; }});
-    }
     for (const auto &e : thmc::parameter_table<thmc::BondParameters<double>>()) {
       const auto m = e.member;
-      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.bond.*m; }});
+      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.contact.bond.*m; }});
     }
     return v;
   }();
@@ -391,11 +387,11 @@ long long PairThmc::form_bonds(int groupbit) {
       const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
       const TypePair &c = pair_coeffs(type[i], type[j]);
       try {
-        if (!thmc::forms_bond(radius[i], radius[j], gap, c.bond.radius_multiplier, c.bond.critical_slenderness))
+        if (!thmc::forms_bond(radius[i], radius[j], gap, c.contact.bond.radius_multiplier, c.contact.bond.critical_slenderness))
           continue;
         const thmc::HydrateProperties<double> h =
             environment_per_atom ? hydrate(pair_environment(i, j, global)) : global_hydrate;
-        if (!thmc::form_bond<Model>(s, radius[i], radius[j], gap, c.bond, h)) continue;
+        if (!thmc::form_bond<Model>(s, radius[i], radius[j], gap, c.contact.bond, h)) continue;
       } catch (const std::exception &e) {
         error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
       }
@@ -424,7 +420,7 @@ std::vector<thmc::ParticlePair<double>> PairThmc::formation_candidates(int group
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
       const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
-      const double m_cri = pair_coeffs(type[i], type[j]).bond.critical_slenderness;
+      const double m_cri = pair_coeffs(type[i], type[j]).contact.bond.critical_slenderness;
       if (thmc::forms_bond(radius[i], radius[j], gap, 1.0, m_cri)) pairs.push_back({radius[i], radius[j], gap});
     }
   }
@@ -436,7 +432,7 @@ double PairThmc::critical_slenderness() {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (!setflag[i][j]) continue;
-      const double m = pair_coeffs(i, j).bond.critical_slenderness;
+      const double m = pair_coeffs(i, j).contact.bond.critical_slenderness;
       if (m_cri >= 0.0 && m != m_cri)
         error->all(FLERR, "pair thmc: a saturation target needs one critical_slenderness for every type pair");
       m_cri = m;
@@ -446,10 +442,10 @@ double PairThmc::critical_slenderness() {
 }
 
 void PairThmc::set_radius_multiplier(double lambda) {
-  for (TypePair &c : coeffs) c.bond.radius_multiplier = lambda;
+  for (TypePair &c : coeffs) c.contact.bond.radius_multiplier = lambda;
   for (TypePair &c : coeffs) {
     try {
-      thmc::validate(c.bond);
+      thmc::validate(c.contact.bond);
     } catch (const std::exception &e) {
       error->all(FLERR, std::string("pair thmc: radius multiplier: ") + e.what());
     }
@@ -551,7 +547,6 @@ void PairThmc::coeff(int narg, char **arg) {
   }
   try {
     thmc::validate(c.contact);
-    thmc::validate(c.bond);
   } catch (const std::exception &e) {
     error->all(FLERR, std::string("pair_coeff thmc: ") + e.what());
   }
@@ -615,7 +610,7 @@ double PairThmc::init_one(int i, int j) {
   pair_coeffs(j, i) = pair_coeffs(i, j);
   // Contact reach plus twice the largest gap at which a bond can form (g <= m_cri w_MH), so that
   // compute pair/local sees bonded pairs across their gaps.
-  const thmc::BondParameters<double> &b = pair_coeffs(i, j).bond;
+  const thmc::BondParameters<double> &b = pair_coeffs(i, j).contact.bond;
   const double lambda = MAX(b.radius_multiplier, formation_reach);
   const double bond_gap = b.critical_slenderness * 2.0 * lambda * MIN(maxrad[i], maxrad[j]);
   return maxrad[i] + maxrad[j] + 2.0 * bond_gap;
@@ -627,8 +622,8 @@ double PairThmc::radii2cut(double r1, double r2) {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (allocated && setflag[i][j])
-        width_factor = MAX(width_factor, 2.0 * MAX(pair_coeffs(i, j).bond.radius_multiplier, formation_reach) *
-                                             pair_coeffs(i, j).bond.critical_slenderness);
+        width_factor = MAX(width_factor, 2.0 * MAX(pair_coeffs(i, j).contact.bond.radius_multiplier, formation_reach) *
+                                             pair_coeffs(i, j).contact.bond.critical_slenderness);
   return r1 + r2 + 2.0 * width_factor * MIN(r1, r2);
 }
 double PairThmc::atom2cut(int i) { return radii2cut(atom->radius[i], atom->radius[i]); }

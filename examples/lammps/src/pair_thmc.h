@@ -109,8 +109,7 @@ class PairThmc : public Pair {
   std::string restart_file;
 
   struct TypePair {
-    thmc::ContactParameters<double> contact{};
-    thmc::BondParameters<double> bond{};
+    thmc::ContactParameters<double> contact{};  ///< particle and bond parts (contact.bond: formation, nu_b)
   };
 
  protected:

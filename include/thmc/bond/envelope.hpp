@@ -184,6 +184,42 @@ THMC_HD EnvelopeResult<Real> envelope_check(Real normal_force, Real shear_force_
 
 }  // namespace unchecked
 
+/// The loads a bond failure criterion judges (Real: one bond; a SIMD pack: W): F_n (N,
+/// compression > 0) and the squared magnitudes of the shear force (N^2) and of the rolling and
+/// twisting moments (N^2 m^2).
+template <class L>
+struct BondLoads {
+  L normal_force, shear_squared, rolling_squared, twisting_squared;
+};
+
+/// How a bond failed: a side and a term, each an enum with an EnumTable (thmc/enums.hpp). A
+/// criterion's modes are all side x term pairs: the hosts' breakage tallies, their names and the
+/// state's codes are generated from the two tables (thmc::BreakageCountsOf, the LAMMPS slots, the
+/// Python enums).
+template <class Side, class Term>
+struct FailureMode {
+  Side side;
+  Term term;
+};
+
+/// The hydrate bond's failure criterion: eq. 5, the elliptic envelope (the default policy of
+/// thmc::HydrateBond). A criterion provides `Side`, `Term`, broken(loads, resistances) over lanes
+/// (no sqrt, no division here) and mode(loads, resistances) for one bond that broke.
+struct EllipticEnvelope {
+  using Side = FailureSide;
+  using Term = FailureTerm;
+  template <class L>
+  THMC_HD static lane::mask_t<L> broken(const BondLoads<L>& f, const BondResistances<L>& r) noexcept {
+    return unchecked::is_broken_squared(f.normal_force, f.shear_squared, f.rolling_squared, f.twisting_squared, r);
+  }
+  template <class Real>
+  THMC_HD static FailureMode<Side, Term> mode(const BondLoads<Real>& f, const BondResistances<Real>& r) noexcept {
+    const EnvelopeResult<Real> e = unchecked::envelope_check_squared(f.normal_force, f.shear_squared,
+                                                                     f.rolling_squared, f.twisting_squared, r);
+    return {e.side, e.dominant};
+  }
+};
+
 namespace detail {
 template <class Real>
 void require_valid_resistances(const BondResistances<Real>& r) {

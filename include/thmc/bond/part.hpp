@@ -37,25 +37,29 @@ template <class L> struct BondTwisting<L, false> {};
 template <class L, bool On> struct BondModulus { L bond_youngs_modulus; };  // Pa, current E_b
 template <class L> struct BondModulus<L, false> {};
 
-template <class L>
+template <class L, class Criterion>
 struct BondCore {
   BondProperties<L> bond;
   L bond_normal_force;            ///< F_n,b (N), compression > 0
   Vec3<L> bond_shear_force;       ///< F_s,b on i (N)
   lane::code_t<L, std::int64_t> breakage_step;  ///< step at which the bond broke (-1 once created and intact, 0 if never bonded)
   lane::code_t<L, BondStatus> bond_status;
-  lane::code_t<L, FailureSide> failure_side;    ///< valid when broken
-  lane::code_t<L, FailureTerm> failure_term;    ///< valid when broken
+  lane::code_t<L, typename Criterion::Side> failure_side;  ///< valid when broken
+  lane::code_t<L, typename Criterion::Term> failure_term;  ///< valid when broken
 };
 }  // namespace detail
 
 /// The hydrate bond (Table 2 bottom). Its stiffnesses K_nb, K_rb and resistances come from
 /// BondProperties at creation; K_sb = K_nb / (2 (1 + nu_b)) and K_tb = K_rb / (1 + nu_b).
-/// After the envelope (eq. 5) fails the step records side, dominant term and step index, drops
-/// the bond's forces in the same step and never re-forms it. With EnvironmentUpdates the state
-/// keeps the current E_b so update_environment can rescale the stiffness.
-template <class Real, bool Rolling = true, bool Twisting = true, bool EnvironmentUpdates = false>
+/// When the failure criterion (a policy: eq. 5, EllipticEnvelope, by default) fails, the step
+/// records the mode (side, term) and step index, drops the bond's forces in the same step and
+/// never re-forms it. With EnvironmentUpdates the state keeps the current E_b so
+/// update_environment can rescale the stiffness.
+template <class Real, bool Rolling = true, bool Twisting = true, bool EnvironmentUpdates = false,
+          class FailureCriterion = EllipticEnvelope>
 struct HydrateBond {
+  using Criterion = FailureCriterion;  ///< when a bond breaks, and its modes (side x term)
+  using Parameters = BondParameters<Real>;  ///< params.bond of the law
   using Properties = BondProperties<Real>;
   using Environment = HydrateProperties<Real>;
   static constexpr bool is_bond = true;
@@ -65,7 +69,7 @@ struct HydrateBond {
 
   /// The bond's slice of the state over lane type L (Real: one contact; thmc/math/lane.hpp).
   template <class L>
-  struct StateOf : detail::BondCore<L>,
+  struct StateOf : detail::BondCore<L, Criterion>,
                    detail::BondRolling<L, Rolling>,
                    detail::BondTwisting<L, Twisting>,
                    detail::BondModulus<L, EnvironmentUpdates> {
@@ -85,11 +89,11 @@ struct HydrateBond {
                s.breakage_step...);
       visit(FieldInfo{"bond_status", "", Mirror::keep, "0 none, 1 intact, 2 broken", int(enum_count<BondStatus>())},
             s.bond_status...);
-      visit(FieldInfo{"failure_side", "", Mirror::keep, "0 tension, 1 compression (valid when broken)",
-                      int(enum_count<FailureSide>())},
+      visit(FieldInfo{"failure_side", "", Mirror::keep, "side of the failure mode (the criterion's Side; when broken)",
+                      int(enum_count<typename Criterion::Side>())},
             s.failure_side...);
-      visit(FieldInfo{"failure_term", "", Mirror::keep, "0 normal, 1 shear, 2 rolling, 3 twisting (valid when broken)",
-                      int(enum_count<FailureTerm>())},
+      visit(FieldInfo{"failure_term", "", Mirror::keep, "term of the failure mode (the criterion's Term; when broken)",
+                      int(enum_count<typename Criterion::Term>())},
             s.failure_term...);
       if constexpr (Rolling)
         visit(FieldInfo{"bond_rolling_moment", "N m", Mirror::negate, "bond rolling moment on i"},
@@ -105,7 +109,7 @@ struct HydrateBond {
 
   THMC_HD static bool intact(const State& s) noexcept { return s.bond_status == BondStatus::intact; }
 
-  /// One step of the bond over lanes L: the springs of an intact bond, the envelope (eq. 5), and
+  /// One step of the bond over lanes L: the springs of an intact bond, the failure criterion, and
   /// failure in this step (mode recorded lane by lane: a rare event).
   template <class Params, class L>
   THMC_HD THMC_INLINE static void step(const Params& params, const StateOf<L>& old, StateOf<L>& s,
@@ -116,27 +120,26 @@ struct HydrateBond {
     const ContactFrame<L>& f = c.frame;
     const BondProperties<L>& b = old.bond;
     // K_tb / K_rb and K_sb / K_nb (Table 2): one division, 0.5 x is exact.
-    const R twist_factor = unchecked::bond_twisting_stiffness(R(1), R(params.bond_poisson_ratio));
+    const R twist_factor = unchecked::bond_twisting_stiffness(R(1), R(params.bond.poisson_ratio));
     const R shear_factor = R(0.5) * twist_factor;
     // The normal spring advances by the closing of the gap since the last call, from the positions:
     // objective under any host integrator (section 11).
     const L normal_force = old.bond_normal_force + b.normal_stiffness * c.closing;
     const Vec3<L> shear = rotate_history(c.rotation, old.bond_shear_force) -
                           f.tangential_velocity * (b.normal_stiffness * L(shear_factor) * c.dt);
-    L rolling2 = L(0), twisting2 = L(0);
+    BondLoads<L> loads{normal_force, dot(shear, shear), L(0), L(0)};
     Vec3<L> rolling = lane::zero3<L>();
     L twisting = L(0);
     if constexpr (Rolling) {
       rolling = rotate_history(c.rotation, old.bond_rolling_moment) - f.rolling_rate * (b.rolling_stiffness * c.dt);
-      rolling2 = dot(rolling, rolling);
+      loads.rolling_squared = dot(rolling, rolling);
     }
     if constexpr (Twisting) {
       twisting = old.bond_twisting_moment - b.rolling_stiffness * L(twist_factor) * f.twisting_rate * c.dt;
-      twisting2 = twisting * twisting;
+      loads.twisting_squared = twisting * twisting;
     }
-    const L shear2 = dot(shear, shear);
     const BondResistances<L> rb{b.tensile_resistance, b.compressive_resistance, b.bond_radius};
-    const auto broken = unchecked::is_broken_squared(normal_force, shear2, rolling2, twisting2, rb);
+    const auto broken = Criterion::broken(loads, rb);
     const auto holding = intact && !broken;
     if (lane::all(holding)) {  // the common case: no selects
       s.bond_normal_force = normal_force;
@@ -149,8 +152,7 @@ struct HydrateBond {
       if constexpr (Twisting) sums.moment_i += f.normal * twisting;
       return;
     }
-    sums = masked_step(old, s, f.normal, c.step_index, intact, broken, normal_force, shear, rolling, twisting, shear2,
-                       rolling2, twisting2, sums);
+    sums = masked_step(old, s, f.normal, c.step_index, intact, broken, loads, shear, rolling, twisting, sums);
   }
 
   /// The rest of step() for a block in which some lane does not hold (a bond breaking, or lanes
@@ -160,10 +162,10 @@ struct HydrateBond {
   template <class L, class M>
   THMC_HD static ContactSums<L> masked_step(const StateOf<L>& old, StateOf<L>& s, const Vec3<L> normal,
                                                          const std::int64_t step_index, const M intact, const M broken,
-                                                         const L normal_force, const Vec3<L> shear,
-                                                         const Vec3<L> rolling, const L twisting, const L shear2,
-                                                         const L rolling2, const L twisting2,
+                                                         const BondLoads<L> loads, const Vec3<L> shear,
+                                                         const Vec3<L> rolling, const L twisting,
                                                          ContactSums<L> sums) noexcept {
+    const L normal_force = loads.normal_force;
     using R = lane::scalar_t<L>;
     const BondResistances<L> rb{old.bond.tensile_resistance, old.bond.compressive_resistance, old.bond.bond_radius};
     const auto holding = intact && !broken;
@@ -183,16 +185,17 @@ struct HydrateBond {
     if constexpr (Twisting)
       sums.moment_i = lane::select(holding, sums.moment_i + normal * twisting, sums.moment_i);
     sums.broke = breaking;
-    // The failure in this step: record side, dominant term and step.
+    // The failure in this step: record the mode and the step.
     lane::for_each_lane(breaking, [&](std::size_t l) {
       const BondResistances<R> res{lane::get(rb.tensile, l), lane::get(rb.compressive, l),
                                    lane::get(rb.bond_radius, l)};
-      const EnvelopeResult<R> e = unchecked::envelope_check_squared(
-          lane::get(normal_force, l), lane::get(shear2, l), lane::get(rolling2, l), lane::get(twisting2, l), res);
+      const BondLoads<R> at{lane::get(loads.normal_force, l), lane::get(loads.shear_squared, l),
+                            lane::get(loads.rolling_squared, l), lane::get(loads.twisting_squared, l)};
+      const auto mode = Criterion::mode(at, res);
       lane::code_at<L>(s.bond_status, l) = BondStatus::broken;
       lane::code_at<L>(s.breakage_step, l) = step_index;
-      lane::code_at<L>(s.failure_side, l) = e.side;
-      lane::code_at<L>(s.failure_term, l) = e.dominant;
+      lane::code_at<L>(s.failure_side, l) = mode.side;
+      lane::code_at<L>(s.failure_term, l) = mode.term;
     });
     return sums;
   }
@@ -200,7 +203,7 @@ struct HydrateBond {
   template <class Params>
   THMC_HD static void add_stiffness(const Params& params, const State& s, ContactStiffness<Real>& k) noexcept {
     if (s.bond_status != BondStatus::intact) return;
-    const Real nu = params.bond_poisson_ratio;
+    const Real nu = params.bond.poisson_ratio;
     k.normal += s.bond.normal_stiffness;
     k.shear += unchecked::bond_shear_stiffness(s.bond.normal_stiffness, nu);
     if constexpr (Rolling) k.rolling += s.bond.rolling_stiffness;
@@ -212,8 +215,8 @@ struct HydrateBond {
     s.bond = properties;
     s.bond_status = BondStatus::intact;
     s.breakage_step = -1;
-    s.failure_side = FailureSide{};
-    s.failure_term = FailureTerm{};
+    s.failure_side = typename Criterion::Side{};
+    s.failure_term = typename Criterion::Term{};
     s.bond_normal_force = Real(0);
     s.bond_shear_force = Vec3<Real>{};
     if constexpr (Rolling) s.bond_rolling_moment = Vec3<Real>{};

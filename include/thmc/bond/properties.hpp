@@ -22,12 +22,14 @@ struct BondProperties {
   Real bond_radius;             ///< R_b (m)
 };
 
-/// Scene-wide bond parameters (paper Table 3 defaults).
+/// The hydrate bond part's parameters (paper Table 3 defaults): formation (lambda, m_cri, m_floor)
+/// and the step (nu_b). ContactParameters holds them as `bond`.
 template <class Real>
 struct BondParameters {
   Real radius_multiplier = Real(0.9);      ///< lambda (-), R_b = lambda min(r1, r2); from S_MH (eq. 14)
   Real critical_slenderness = Real(0.05);  ///< m_cri (-): a bond forms where g <= m_cri w_MH
   Real slenderness_floor = Real(0.05);     ///< m_floor (-): stiffness uses max(m, m_floor) (m <= 0 diverges)
+  Real poisson_ratio = Real(0.32);         ///< nu_b (-): K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)
 };
 
 template <class Real>
@@ -35,13 +37,15 @@ struct ParameterTable<BondParameters<Real>> {
   static constexpr const char* prefix = "bond.";
   static constexpr auto table() {
     using P = BondParameters<Real>;
-    return std::array<ParameterInfo<P, Real>, 3>{{
+    return std::array<ParameterInfo<P, Real>, 4>{{
         {"radius_multiplier", &P::radius_multiplier, "", {Real(0), Real(1), true, false},
          "lambda: R_b = lambda min(r1, r2); solved from S_MH (eq. 14)"},
         {"critical_slenderness", &P::critical_slenderness, "", non_negative<Real>(),
          "m_cri: a bond forms where g <= m_cri w_MH"},
         {"slenderness_floor", &P::slenderness_floor, "", positive<Real>(),
          "m_floor: the stiffness uses max(m, m_floor)"},
+        {"poisson_ratio", &P::poisson_ratio, "", {Real(-1), Real(0.5), true, false},
+         "nu_b, Poisson ratio of the hydrate bond: K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)"},
     }};
   }
 };
@@ -58,9 +62,8 @@ template <class Real>
 THMC_HD inline BondProperties<Real> bond_properties(Real r1, Real r2, Real gap, const BondParameters<Real>& bond,
                                                     const HydrateProperties<Real>& hydrate) noexcept {
   const Real lambda = bond.radius_multiplier;
-  // The Poisson ratio only enters K_sb, K_tb, which the law derives from K_nb, K_rb itself.
-  const BondStiffness<Real> k =
-      unchecked::bond_stiffness(hydrate.youngs_modulus, Real(0), r1, r2, gap, lambda, bond.slenderness_floor);
+  const BondSpringStiffness<Real> k =
+      unchecked::bond_spring_stiffness(hydrate.youngs_modulus, r1, r2, gap, lambda, bond.slenderness_floor);
   const Real rb = unchecked::bond_radius(r1, r2, lambda);
   const BondResistances<Real> r =
       unchecked::bond_resistances(hydrate.tensile_strength, hydrate.compressive_strength, rb);

@@ -50,6 +50,13 @@ struct BondStiffness {
   Real twisting;  ///< K_tb (N m/rad)
 };
 
+/// The two bond stiffnesses a bond stores; K_sb and K_tb follow from them and nu_b.
+template <class Real>
+struct BondSpringStiffness {
+  Real normal;   ///< K_nb (N/m)
+  Real rolling;  ///< K_rb (N m/rad)
+};
+
 /// k-node Gauss-Legendre rule on [0, 1] (nodes ascending, weights summing to 1), for
 /// bond_stiffness_gauss_legendre. Build it once with make_gauss_legendre_rule.
 template <class Real, int K>
@@ -348,29 +355,32 @@ THMC_HD inline Real bond_twisting_stiffness(Real rolling_stiffness, Real nu_b) n
   return rolling_stiffness / (Real(1) + nu_b);
 }
 
-/// The four bond stiffnesses (Table 2 bottom, docs/physics.md section 4) from the exact integrals.
-/// E_b (Pa), nu_b (-), radii r1, r2 (m), surface gap (m, any sign), lambda in (0, 1], m_floor > 0 (-).
+/// K_nb (N/m) and K_rb (N m/rad), the two stiffnesses a bond stores (Table 2 bottom, docs/physics.md
+/// section 4), from the exact integrals: E_b (Pa), radii r1, r2 (m), surface gap (m, any sign),
+/// lambda in (0, 1], m_floor > 0 (-). K_sb and K_tb follow from them and nu_b.
 template <class Real>
-THMC_HD inline BondStiffness<Real> bond_stiffness(Real E_b, Real nu_b, Real r1, Real r2, Real gap, Real lambda,
-                                                  Real m_floor = default_slenderness_floor<Real>()) noexcept {
+THMC_HD inline BondSpringStiffness<Real> bond_spring_stiffness(Real E_b, Real r1, Real r2, Real gap, Real lambda,
+                                                               Real m_floor = default_slenderness_floor<Real>()) noexcept {
   THMC_ASSERT(E_b > Real(0) && r1 > Real(0) && r2 > Real(0) && lambda > Real(0) && lambda <= Real(1) && m_floor > Real(0));
-  BondStiffness<Real> k{};
   if (r1 == r2) {
     const Real w = bond_width(r1, r2, lambda);
     const Real m = gap / w > m_floor ? gap / w : m_floor;
     const Real n = Real(1) / lambda;
-    k.normal = E_b * w * normal_stiffness_factor(n, m);
-    k.rolling = E_b * w * w * w * rolling_stiffness_factor(n, m);
-  } else {
-    const detail::BondShape<Real> s = detail::bond_shape(r1, r2, gap, lambda, m_floor);
-    const detail::StiffnessFactors<Real> f = detail::unequal_bond_factors(s);
-    const Real S = s.sum_radii;
-    k.normal = E_b * S * f.normal;
-    k.rolling = E_b * S * S * S * f.rolling;
+    return {E_b * w * normal_stiffness_factor(n, m), E_b * w * w * w * rolling_stiffness_factor(n, m)};
   }
-  k.shear = bond_shear_stiffness(k.normal, nu_b);
-  k.twisting = bond_twisting_stiffness(k.rolling, nu_b);
-  return k;
+  const detail::BondShape<Real> s = detail::bond_shape(r1, r2, gap, lambda, m_floor);
+  const detail::StiffnessFactors<Real> f = detail::unequal_bond_factors(s);
+  const Real S = s.sum_radii;
+  return {E_b * S * f.normal, E_b * S * S * S * f.rolling};
+}
+
+/// The four bond stiffnesses (Table 2 bottom, docs/physics.md section 4) from the exact integrals;
+/// nu_b (-) as in bond_shear_stiffness and bond_twisting_stiffness.
+template <class Real>
+THMC_HD inline BondStiffness<Real> bond_stiffness(Real E_b, Real nu_b, Real r1, Real r2, Real gap, Real lambda,
+                                                  Real m_floor = default_slenderness_floor<Real>()) noexcept {
+  const BondSpringStiffness<Real> k = bond_spring_stiffness(E_b, r1, r2, gap, lambda, m_floor);
+  return {k.normal, bond_shear_stiffness(k.normal, nu_b), k.rolling, bond_twisting_stiffness(k.rolling, nu_b)};
 }
 
 /// k-node Gauss-Legendre rule on [0, 1] (Newton on the Legendre recurrence, in double or wider).

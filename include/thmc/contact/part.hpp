@@ -92,37 +92,35 @@ struct ContactSums {
 /// Parameters of a part that has none.
 struct NoParameters {};
 
-/// Run-constant parameters of a composed law: the particle part's, the bond's Poisson ratio
-/// (unused without a bond part) and the damping part's. Validated once with validate().
-template <class Real, class ParticleParams, class DampingParams = NoParameters>
-struct ContactParametersOf {
-  ParticleParams particle{};
-  Real bond_poisson_ratio = Real(0.32);  ///< nu_b: K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)
-  DampingParams damping{};
-};
-/// Without a damping part: no member at all (hosts write parameters as bytes; nothing to pad).
-template <class Real, class ParticleParams>
-struct ContactParametersOf<Real, ParticleParams, NoParameters> {
-  ParticleParams particle{};
-  Real bond_poisson_ratio = Real(0.32);  ///< nu_b: K_sb = K_nb / (2 (1 + nu_b)), K_tb = K_rb / (1 + nu_b)
-};
+namespace detail {
+// A part's parameters inside the law's; a part without parameters adds no member (hosts write
+// parameters as bytes: nothing to pad).
+template <class P> struct BondParameterSlot { P bond{}; };
+template <> struct BondParameterSlot<NoParameters> {};
+template <class P> struct DampingParameterSlot { P damping{}; };
+template <> struct DampingParameterSlot<NoParameters> {};
+}  // namespace detail
 
-template <class Real, class ParticleParams, class DampingParams>
-struct ParameterTable<ContactParametersOf<Real, ParticleParams, DampingParams>> {
-  static constexpr const char* prefix = "";
-  static constexpr auto table() {
-    using P = ContactParametersOf<Real, ParticleParams, DampingParams>;
-    return std::array<ParameterInfo<P, Real>, 1>{{
-        {"bond_poisson_ratio", &P::bond_poisson_ratio, "", {Real(-1), Real(0.5), true, false},
-         "nu_b, Poisson ratio of the hydrate bond (shear and twisting stiffness)"},
-    }};
+/// Run-constant parameters of a composed law: one struct per part, each with its own table
+/// (`particle`; `bond` with a bond part; `damping` with a damping part). Validated once with validate().
+template <class ParticleParams, class BondParams = NoParameters, class DampingParams = NoParameters>
+struct ContactParametersOf : detail::BondParameterSlot<BondParams>, detail::DampingParameterSlot<DampingParams> {
+  ParticleParams particle{};
+
+  /// The same parameters for the composition without the bond part (a bond-free law takes them).
+  template <class B = BondParams, class = std::enable_if_t<!std::is_same_v<B, NoParameters>>>
+  THMC_HD operator ContactParametersOf<ParticleParams, NoParameters, DampingParams>() const noexcept {
+    ContactParametersOf<ParticleParams, NoParameters, DampingParams> p;
+    p.particle = particle;
+    if constexpr (!std::is_same_v<DampingParams, NoParameters>) p.damping = this->damping;
+    return p;
   }
 };
 
-template <class Real, class ParticleParams, class DampingParams>
-void validate(const ContactParametersOf<Real, ParticleParams, DampingParams>& p) {
+template <class ParticleParams, class BondParams, class DampingParams>
+void validate(const ContactParametersOf<ParticleParams, BondParams, DampingParams>& p) {
   validate(p.particle);
-  validate_table(p);
+  if constexpr (!std::is_same_v<BondParams, NoParameters>) validate(p.bond);
   if constexpr (!std::is_same_v<DampingParams, NoParameters>) validate(p.damping);
 }
 
@@ -161,6 +159,8 @@ constexpr bool check_parts() {
                 "thmc::ContactLaw: the particle part needs `static constexpr bool has_rolling, has_twisting`");
   static_assert(has_state_of<Bond>::value,
                 "thmc::ContactLaw: the bond part needs `template <class L> using StateOf` and `using State`");
+  static_assert(has_parameters<Bond>::value,
+                "thmc::ContactLaw: the bond part needs `using Parameters` (thmc::NoParameters for none)");
   static_assert(is_bond_part<Bond>::value,
                 "thmc::ContactLaw: the bond part needs `is_bond`, `has_environment_updates`, `Properties`, "
                 "`Environment` (thmc::NoBond for none)");
@@ -190,6 +190,7 @@ struct NoDamping {
 /// The part for a contact without cement: stores and computes nothing.
 template <class Real>
 struct NoBond {
+  using Parameters = NoParameters;
   template <class L>
   using StateOf = detail::EmptySlice<1>;
   using State = StateOf<Real>;

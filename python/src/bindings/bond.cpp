@@ -428,7 +428,7 @@ void init_bond(py::module_& m) {
   using BP = thmc::BondParameters<double>;
   py::class_<BP> bond_parameters(
       m, "BondParameters",
-      (std::string("Scene-wide bond parameters (paper Table 3 defaults). Validated on construction and when "
+      (std::string("Parameters of the hydrate bond part (paper Table 3 defaults): formation (lambda, m_cri, m_floor) and the step (nu_b); ContactParameters.bond. Validated on construction and when "
                    "unpickled; messages name bond.<field>.\n\nFields:") +
        parameter_list_doc<BP>())
           .c_str());

@@ -317,20 +317,8 @@ std::vector<ssize> shape_vector(const py::array& a) { return std::vector<ssize>(
 std::string particle_repr(const Particle& p) { return "ParticleParameters(" + parameter_values_repr(p) + ")"; }
 
 std::string params_repr(const Params& p) {
-  return "ContactParameters(particle=" + particle_repr(p.particle) + ", " + parameter_values_repr(p) + ")";
-}
-
-/// ContactParameters(particle, <the entries of its table>): validated.
-template <std::size_t... I>
-void def_contact_init(py::class_<Params>& c, std::index_sequence<I...> seq) {
-  c.def(py::init([seq](const Particle& particle, real_argument<I>... v) {
-          Params p;
-          p.particle = particle;
-          assign_parameters(p, seq, v...);
-          thmc::validate(p);
-          return p;
-        }),
-        py::arg("particle") = Particle{}, parameter_argument<Params, I>()...);
+  return "ContactParameters(particle=" + particle_repr(p.particle) + ", bond=BondParameters(" +
+         parameter_values_repr(p.bond) + "))";
 }
 
 /// state_dtype's docstring: each model's fields, from the descriptors.
@@ -414,31 +402,35 @@ void init_law(py::module_& m) {
   def_parameter_init(particle, std::make_index_sequence<kParameterCount<Particle>>{});
   def_parameter_attributes(particle);
   def_parameter_methods(particle, "ParticleParameters", "Raises thmc.InvalidArgument naming the field.", false);
+  using Bond = thmc::BondParameters<double>;
   py::class_<Params> contact(
       m, "ContactParameters",
-      (std::string("Run-constant parameters of the contact law: the particle part and the bond Poisson ratio "
-                   "(paper Table 3 defaults). Validated at every step call.\n\nFields:\n  particle: "
-                   "thmc.ParticleParameters of the grains") +
-       parameter_list_doc<Params>())
-          .c_str());
-  def_contact_init(contact, std::make_index_sequence<kParameterCount<Params>>{});
-  contact.def_readwrite("particle", &Params::particle, "thmc.ParticleParameters of the grains");
-  def_parameter_attributes(contact);
+      "Run-constant parameters of the contact law, one group per part (paper Table 3 defaults): particle "
+      "(thmc.ParticleParameters of the grains) and bond (thmc.BondParameters of the hydrate bond: formation and "
+      "nu_b). Validated on construction and at every step call; messages name particle.<field> or bond.<field>.");
+  contact
+      .def(py::init([](const Particle& particle, const Bond& bond) {
+             Params p;
+             p.particle = particle;
+             p.bond = bond;
+             thmc::validate(p);
+             return p;
+           }),
+           py::arg("particle") = Particle{}, py::arg("bond") = Bond{})
+      .def_readwrite("particle", &Params::particle, "thmc.ParticleParameters of the grains")
+      .def_readwrite("bond", &Params::bond,
+                     "thmc.BondParameters of the hydrate bond (formation: lambda, m_cri, m_floor; the step: nu_b)");
   contact.def("validate", [](const Params& p) { thmc::validate(p); }, "Raises thmc.InvalidArgument naming the field.")
       .def("__repr__", &params_repr)
-      .def(py::pickle(
-          [](const Params& p) {
-            py::list values = parameter_values(p);
-            values.insert(0, py::cast(p.particle));
-            return py::tuple(values);
-          },
-          [](const py::tuple& t) {
-            if (t.size() < 1) throw py::value_error("thmc: pickled parameters of the wrong size");
-            Params p;
-            p.particle = t[0].cast<Particle>();
-            set_parameter_values(p, t, 1);
-            return p;
-          }));
+      .def(py::pickle([](const Params& p) { return py::make_tuple(p.particle, p.bond); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 2) throw py::value_error("thmc: pickled parameters of the wrong size");
+                        Params p;
+                        p.particle = t[0].cast<Particle>();
+                        p.bond = t[1].cast<Bond>();
+                        thmc::validate(p);
+                        return p;
+                      }));
 
   // ---- states ----
   m.def(

@@ -294,12 +294,13 @@ def envelope_check(normal_force: _Array, shear_force: _Array, rolling_moment: _A
 
 # ---- bond parameters and properties ----
 class BondParameters:
-    """lambda, m_cri, m_floor (paper Table 3 defaults)."""
+    """The hydrate bond part's parameters: lambda, m_cri, m_floor, nu_b (paper Table 3 defaults)."""
     radius_multiplier: float  # lambda [-]
     critical_slenderness: float  # m_cri [-]
     slenderness_floor: float  # m_floor [-]
+    poisson_ratio: float  # nu_b [-]
     def __init__(self, radius_multiplier: float = 0.9, critical_slenderness: float = 0.05,
-                 slenderness_floor: float = 0.05) -> None: ...
+                 slenderness_floor: float = 0.05, poisson_ratio: float = 0.32) -> None: ...
     def validate(self) -> None: ...
 
 def bond_properties(r1: _Array, r2: _Array, gap: _Array, hydrate: HydrateProperties,
@@ -318,10 +319,10 @@ class ParticleParameters:
     def validate(self) -> None: ...
 
 class ContactParameters:
-    """Particle parameters and the bond Poisson ratio nu_b [-]."""
+    """The parameters of each part: particle (the grains) and bond (the hydrate bond)."""
     particle: ParticleParameters
-    bond_poisson_ratio: float
-    def __init__(self, particle: ParticleParameters = ..., bond_poisson_ratio: float = 0.32) -> None: ...
+    bond: BondParameters
+    def __init__(self, particle: ParticleParameters = ..., bond: BondParameters = ...) -> None: ...
     def validate(self) -> None: ...
 
 kinematics_dtype: np.dtype
