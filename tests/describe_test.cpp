@@ -1,5 +1,6 @@
 // The descriptors of thmc/describe.hpp: the field walk of every state composition (byte layout,
 // names, i <-> j mirroring) and the parameter tables behind validate().
+#include <thmc/compositions.hpp>
 #include <thmc/describe.hpp>
 #include <thmc/host.hpp>
 #include <thmc/law.hpp>
@@ -23,15 +24,17 @@ namespace {
 
 namespace feature = thmc::feature;
 
-// The compositions under test.
+// The compositions under test: the library's named ones (thmc/compositions.hpp), then three that
+// only the tests use.
+namespace named = thmc::compositions;
+using ParticleOnly = named::ParticleOnly::law<double>;
+using Full = named::Full::law<double>;
+using All = named::All::law<double>;
+using HertzBond = named::HertzMindlin::law<double>;
+using Damped = named::Damped::law<double>;
 using Plain = thmc::ContactModel<double, 0>;
-using ParticleOnly = thmc::ContactModel<double, feature::particle_only>;
 using BondOnly = thmc::ContactModel<double, feature::bond>;
-using Full = thmc::ContactModel<double, feature::full>;
-using All = thmc::ContactModel<double, feature::all>;
 using FullFloat = thmc::ContactModel<float, feature::full>;
-using HertzBond = thmc::ContactLaw<double, thmc::HertzMindlinParticle<double, true, true>,
-                                   thmc::HydrateBond<double, true, true, false>>;
 
 // ---- independent definitions, read off the struct declarations ----
 
@@ -80,6 +83,10 @@ template <>
 std::vector<std::string> expected_fields<HertzBond>() {
   return expected_fields<Full>();
 }
+template <>
+std::vector<std::string> expected_fields<Damped>() {
+  return expected_fields<Full>();  // dashpots store nothing
+}
 
 /// One visited field: where it lives in the state and how it is described.
 struct Field {
@@ -105,14 +112,20 @@ std::vector<Field> walk(State& s) {
 
 template <class Model>
 class StateDescription : public ::testing::Test {};
-using Compositions = ::testing::Types<Plain, ParticleOnly, BondOnly, Full, All, FullFloat, HertzBond>;
+template <class Named> struct WithExtras;
+template <class... C>
+struct WithExtras<std::tuple<C...>> {
+  using types = ::testing::Types<typename C::template law<double>..., Plain, BondOnly, FullFloat>;
+  static std::string name(int i) {
+    const std::vector<std::string> names = {C::name..., "plain", "bond_only", "full_float"};
+    return names[std::size_t(i)];
+  }
+};
+using Compositions = WithExtras<named::List>::types;
 /// Readable test names (and the third macro argument that clang's -Wpedantic wants).
 struct CompositionName {
   template <class T>
-  static std::string GetName(int i) {
-    static const char* names[] = {"Plain", "ParticleOnly", "BondOnly", "Full", "All", "FullFloat", "HertzBond"};
-    return names[i];
-  }
+  static std::string GetName(int i) { return WithExtras<named::List>::name(i); }
 };
 TYPED_TEST_SUITE(StateDescription, Compositions, CompositionName);
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -145,6 +146,51 @@ void validate_table(const Params& p) {
     const std::string name = std::string(ParameterTable<Params>::prefix) + e.name;
     check_parameter(e, p.*(e.member), name.c_str());
   }
+}
+
+// ---- layout fingerprint ----
+
+/// FNV-1a 64, fed in a byte-order-independent way: the hash of layout fingerprints.
+struct Fnv1a64 {
+  std::uint64_t value = 0xcbf29ce484222325ull;
+  void add_bytes(const void* data, std::size_t size) noexcept {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) value = (value ^ p[k]) * 0x100000001b3ull;
+  }
+  void add(std::uint64_t v) noexcept {  // little-endian bytes on every machine
+    unsigned char b[8];
+    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(v >> (8 * k));
+    add_bytes(b, sizeof b);
+  }
+  void add(const char* text) noexcept {  // with its terminator: ("ab", "c") and ("a", "bc") differ
+    for (const char* c = text; *c; ++c) add_bytes(c, 1);
+    add_bytes("", 1);
+  }
+};
+
+/// The layout of a state (or any described record) as its descriptors give it: its size, then per
+/// field its name, unit, mirror rule, code count, kind (1 real, 2 integer, 3 enum, 4 vector), size
+/// and offset. A field added, removed, renamed, retyped or moved changes it. Hosts that store
+/// states as bytes (the LAMMPS pair's restart files, the reference DEM's checkpoints) write it and
+/// refuse a file whose fingerprint differs.
+template <class S>
+std::uint64_t state_layout_fingerprint() noexcept {
+  static_assert(std::is_trivially_copyable_v<S>, "thmc::state_layout_fingerprint: a state is plain bytes");
+  Fnv1a64 h;
+  h.add(sizeof(S));
+  const S s{};
+  for_each_field(s, [&](const FieldInfo& f, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    const std::uint64_t kind = std::is_floating_point_v<T> ? 1 : std::is_enum_v<T> ? 3 : std::is_integral_v<T> ? 2 : 4;
+    h.add(f.name);
+    h.add(f.unit);
+    h.add(std::uint64_t(f.mirror));
+    h.add(std::uint64_t(f.codes));
+    h.add(kind);
+    h.add(sizeof(T));
+    h.add(std::uint64_t(reinterpret_cast<const char*>(&v) - reinterpret_cast<const char*>(&s)));
+  });
+  return h.value;
 }
 
 }  // namespace thmc

@@ -13,3 +13,4 @@
 #include "thmc/describe.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/bond.hpp"
+#include "thmc/compositions.hpp"

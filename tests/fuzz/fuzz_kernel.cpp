@@ -81,8 +81,12 @@ void run(fuzz::Input& in) {
   }
   // Outside moderate magnitudes a step may overflow (a reported limitation of validate_state):
   // there only the sanitizers watch, unless FUZZ_STRICT=1.
+  const bool moderate_bond = [&] {
+    if constexpr (Model::has_bond) return fuzz::moderate_table(params.bond);
+    return true;
+  }();
   const bool check = fuzz::strict() || (fuzz::moderate_fields(state) && fuzz::moderate_fields(kin) &&
-                                        fuzz::moderate_table(params.particle) && fuzz::moderate_table(params));
+                                        fuzz::moderate_table(params.particle) && moderate_bond);
   fuzz::print_fields("kinematics", kin);
   fuzz::print_fields("state", state);
   const unsigned steps = 1 + in.choice(4);

@@ -92,7 +92,7 @@ typename Model::Parameters draw_parameters(Input& in, bool valid) {
   using Real = real_of<Model>;
   typename Model::Parameters p{};
   draw_table<std::remove_reference_t<decltype(p.particle)>, Real>(in, p.particle, valid);
-  draw_table<typename Model::Parameters, Real>(in, p, valid);
+  if constexpr (Model::has_bond) draw_table<std::remove_reference_t<decltype(p.bond)>, Real>(in, p.bond, valid);
   return p;
 }
 

@@ -21,6 +21,7 @@
 #include <thmc/batch.hpp>
 #endif
 #include <thmc/bond.hpp>
+#include <thmc/compositions.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -58,11 +59,13 @@ class checkpoint_error : public config_error {
 };
 
 using Vec = thmc::Vec3<double>;
-// feature::all: the paper's law with environment updates (test = env moves T, P, w under the bonds).
-using Model = thmc::ContactModel<double, thmc::feature::all>;
+/// The composition the DEM runs, by its name in the library's list (thmc/compositions.hpp): "all",
+/// the paper's law with environment updates (test = env moves T, P, w under the bonds).
+using Composition = thmc::compositions::All;
+using Model = Composition::law<double>;
 using State = Model::State;
 #if THMC_DEM_BATCH
-using Batcher = thmc::batch::PairBatcher<double, thmc::feature::all>;  // numerics.kernel = batch
+using Batcher = thmc::batch::LawPairBatcher<thmc::batch::LawBatch<Model>>;  // numerics.kernel = batch
 #endif
 
 /// One listed pair i < j and its contact state.
@@ -323,16 +326,16 @@ void analyse_run(const std::string& dir);
 void write_atomically(const std::string& path, const std::string& data);
 std::string read_file(const std::string& path);
 
-/// The checkpoint file (format version 3), all integers in the writing machine's byte order:
+/// The checkpoint file (format version 4), all integers in the writing machine's byte order:
 ///
 ///   offset size  field
-///        0    8  magic "THMCDEM3" (the last character is the format version)
+///        0    8  magic "THMCDEM4" (the last character is the format version)
 ///        8    4  header size (64)
 ///       12    4  byte-order mark 0x01020304
 ///       16    8  payload size (bytes after the header)
 ///       24    4  CRC-32 of the payload
 ///       28    4  sizeof(State), the contact state of this build
-///       32    8  state layout: FNV-1a 64 of the State's field descriptors (thmc::for_each_field)
+///       32    8  state layout: thmc::state_layout_fingerprint<State>() (FNV-1a 64 of its field descriptors)
 ///       40    8  record layout: FNV-1a 64 of the sizes of every other record stored as bytes
 ///       48    4  thmc version (major * 10000 + minor * 100 + patch)
 ///       52    8  reserved (0)
@@ -340,7 +343,7 @@ std::string read_file(const std::string& path);
 ///       64       payload: scene text (u64 length + `key = value` lines), state (state_bytes()),
 ///                timers (wall and CPU seconds, for summary.json)
 namespace checkpoint_format {
-inline constexpr int version = 3;
+inline constexpr int version = 4;
 inline constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', char('0' + version)};
 inline constexpr std::size_t header_size = 64;
 inline constexpr std::uint32_t byte_order_mark = 0x01020304u;
@@ -361,45 +364,13 @@ enum Offset : std::size_t {
 /// CRC-32 (IEEE 802.3, reflected, as zlib's crc32): continues from `crc` (0 for a new sum).
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
 
-/// FNV-1a 64.
-struct Fnv1a {
-  std::uint64_t value = 0xcbf29ce484222325ull;
-  void add_bytes(const void* data, std::size_t size) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < size; ++k) value = (value ^ p[k]) * 0x100000001b3ull;
-  }
-  void add(std::uint64_t v) {  // the same hash on every byte order
-    unsigned char b[8];
-    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(v >> (8 * k));
-    add_bytes(b, sizeof b);
-  }
-  void add(const char* text) {
-    for (const char* c = text; *c; ++c) add_bytes(c, 1);
-    add_bytes("", 1);  // a terminator: ("ab", "c") and ("a", "bc") differ
-  }
-};
+/// FNV-1a 64 (the library's hasher of layout fingerprints).
+using Fnv1a = thmc::Fnv1a64;
 
-/// The layout of a contact state as its descriptors give it: size, then per field its name, unit,
-/// mirror rule, code count, kind (real, vector, integer, enum), size and offset. A field added,
-/// removed, renamed, retyped or moved changes it.
+/// The layout of a contact state as its descriptors give it (thmc::state_layout_fingerprint).
 template <class S>
 std::uint64_t state_layout() {
-  static_assert(std::is_trivially_copyable_v<S>);
-  Fnv1a h;
-  h.add(sizeof(S));
-  const S s{};
-  thmc::for_each_field(s, [&](const thmc::FieldInfo& f, const auto& v) {
-    using T = std::decay_t<decltype(v)>;
-    const std::uint64_t kind = std::is_floating_point_v<T> ? 1 : std::is_enum_v<T> ? 3 : std::is_integral_v<T> ? 2 : 4;
-    h.add(f.name);
-    h.add(f.unit);
-    h.add(std::uint64_t(f.mirror));
-    h.add(std::uint64_t(f.codes));
-    h.add(kind);
-    h.add(sizeof(T));
-    h.add(std::uint64_t(reinterpret_cast<const char*>(&v) - reinterpret_cast<const char*>(&s)));
-  });
-  return h.value;
+  return thmc::state_layout_fingerprint<S>();
 }
 }  // namespace checkpoint_format
 

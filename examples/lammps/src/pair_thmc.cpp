@@ -642,52 +642,24 @@ double PairThmc::memory_usage() {
 // another contact state is refused instead of misread:
 //   char[8] "THMCPAIR", int record format, int thmc version (major * 10000 + minor * 100 + patch),
 //   int feature bits (thmc::feature), int doubles of State per contact, uint64 State layout
-//   (FNV-1a 64 of the library's field descriptors), int pair_coeff parameters per type pair,
-//   uint64 FNV-1a 64 of their names.
-// The settings follow (record format 2): int environment/atom, the three environment texts (int
+//   (thmc::state_layout_fingerprint, the library's, as the reference DEM's checkpoints), int
+//   pair_coeff parameters per type pair, uint64 FNV-1a 64 of their names.
+// The settings follow (record format 3): int environment/atom, the three environment texts (int
 // length, chars), int update N, int normalisation (0 published, 1 exact, 2 geometric), double[8]
-// broken-bond counters. Format 1 (before the normalisation keyword) is the same without the
-// normalisation field; its writer always used published, so such a file continues with published
-// (and the log says so).
+// broken-bond counters. Formats 1 and 2 (before the library's fingerprint and the bond part's own
+// parameters) are refused with their format and thmc version named.
 
 namespace {
 
 constexpr char layout_tag[8] = {'T', 'H', 'M', 'C', 'P', 'A', 'I', 'R'};
-constexpr int layout_format = 2;
-constexpr int layout_format_without_normalisation = 1;
+constexpr int layout_format = 3;
 constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR * 100 + THMC_VERSION_PATCH;
 constexpr int broken_counters = 8;  // double[8] in the settings record
 static_assert(thmc::BreakageCounts::modes == broken_counters, "pair thmc: the restart settings hold 8 counters");
 
-struct Fnv1a {
-  std::uint64_t value = 0xcbf29ce484222325ull;
-  void bytes(const void *data, std::size_t n) {
-    const auto *p = static_cast<const unsigned char *>(data);
-    for (std::size_t k = 0; k < n; ++k) value = (value ^ p[k]) * 0x100000001b3ull;
-  }
-  void number(std::uint64_t v) {
-    unsigned char b[8];
-    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(v >> (8 * k));
-    bytes(b, sizeof b);
-  }
-  void text(const char *t) { bytes(t, std::strlen(t) + 1); }
-};
+using Fnv1a = thmc::Fnv1a64;
 
-// Size, then per field: name, unit, mirror rule, codes, size and offset (from thmc::for_each_field).
-std::uint64_t state_layout() {
-  Fnv1a h;
-  h.number(sizeof(PairThmc::State));
-  const PairThmc::State s{};
-  thmc::for_each_field(s, [&](const thmc::FieldInfo &f, const auto &v) {
-    h.text(f.name);
-    h.text(f.unit);
-    h.number(static_cast<std::uint64_t>(f.mirror));
-    h.number(static_cast<std::uint64_t>(f.codes));
-    h.number(sizeof(v));
-    h.number(static_cast<std::uint64_t>(reinterpret_cast<const char *>(&v) - reinterpret_cast<const char *>(&s)));
-  });
-  return h.value;
-}
+std::uint64_t state_layout() { return thmc::state_layout_fingerprint<PairThmc::State>(); }
 
 int feature_bits() {
   using M = PairThmc::Model;
@@ -709,7 +681,7 @@ std::string version_text(int v) { return fmt::format("{}.{}.{}", v / 10000, v / 
 
 std::uint64_t coeff_names() {
   Fnv1a h;
-  for (const Coeff &c : coeffs_table()) h.text(c.name.c_str());
+  for (const Coeff &c : coeffs_table()) h.add(c.name.c_str());
   return h.value;
 }
 
@@ -753,9 +725,14 @@ static void check_layout(Error *error, const LayoutRecord &r, const std::string 
   if (std::memcmp(r.tag, layout_tag, sizeof layout_tag) != 0)
     error->all(FLERR, where + "no pair thmc layout record (written by an older pair thmc, or damaged): it cannot "
                               "be continued by this build");
-  if (r.format != layout_format && r.format != layout_format_without_normalisation)
-    error->all(FLERR, where + fmt::format("layout record of format {}, this build reads {} and {}", r.format,
-                                          layout_format_without_normalisation, layout_format));
+  if (r.format < layout_format)
+    error->all(FLERR, where + fmt::format("settings of format {}, written by thmc {} before the contact-state "
+                                          "fingerprint of the library and the bond part's own parameters (format "
+                                          "{}): this build cannot continue it; finish that run with the build "
+                                          "that wrote it, or start again from a data file",
+                                          r.format, version_text(r.version), layout_format));
+  if (r.format != layout_format)
+    error->all(FLERR, where + fmt::format("layout record of format {}, this build reads {}", r.format, layout_format));
   const std::string writer = fmt::format("thmc {}, features {}, {} doubles of contact state", version_text(r.version),
                                          feature_text(r.features), r.state_doubles);
   const std::string reader = fmt::format("thmc {}, features {}, {} doubles", version_text(library_version),
@@ -780,7 +757,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
   int length[3] = {};
   char text[3][256] = {};
   int bad_length = 0;
-  int reading = normalisation_index(thmc::Normalisation::published);  // format 1: what its writer used
+  int reading = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, record.tag, 1, sizeof record.tag, fp, nullptr, error);
     if (std::memcmp(record.tag, layout_tag, sizeof layout_tag) == 0) {
@@ -808,7 +785,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
     }
     if (!bad_length) {
       utils::sfread(FLERR, &update_every, sizeof(int), 1, fp, nullptr, error);
-      if (record.format >= layout_format) utils::sfread(FLERR, &reading, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &reading, sizeof(int), 1, fp, nullptr, error);
       utils::sfread(FLERR, base_broken, sizeof(double), broken_counters, fp, nullptr, error);
     }
   }
@@ -827,11 +804,6 @@ void PairThmc::read_restart_settings(FILE *fp) {
                                   "2 geometric)",
                                   restart_file, reading));
   normalisation = Normalisations::values[reading].value;
-  if (record.format == layout_format_without_normalisation && comm->me == 0)
-    utils::logmesg(lmp, fmt::format("pair thmc: restart file '{}': settings of format {}, written before the "
-                                    "normalisation keyword by a pair thmc that always used published: continuing "
-                                    "with normalisation {}\n",
-                                    restart_file, record.format, thmc::to_string(normalisation)));
   environment_per_atom = per_atom != 0;
   for (int k = 0; k < 3; ++k) environment_text[k].assign(text[k], static_cast<size_t>(length[k]));
   for (double &d : delta_broken) d = 0.0;

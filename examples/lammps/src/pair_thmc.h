@@ -21,20 +21,23 @@
 #include "thmc_lammps_compat.h"
 #include <thmc/batch.hpp>
 #include <thmc/bond.hpp>
+#include <thmc/compositions.hpp>
 #include <thmc/host.hpp>
 
 namespace LAMMPS_NS {
 
 class PairThmc : public Pair {
  public:
-  using Model = thmc::ContactModel<double, thmc::feature::all>;
+  /// The composition pair thmc runs, by its name in the library's list (thmc/compositions.hpp).
+  using Composition = thmc::compositions::All;
+  using Model = Composition::law<double>;
   using State = Model::State;
   static_assert(sizeof(State) % sizeof(double) == 0, "pair thmc stores the State in double slots");
   static constexpr int state_doubles = static_cast<int>(sizeof(State) / sizeof(double));
   /// `kernel batch` (the default): the contact loop's pairs W at a time through the batched law,
   /// over LAMMPS's interleaved x, v, omega arrays; same pairs, same order, same results.
-  using Batcher = thmc::batch::PairBatcher<double, thmc::feature::all, thmc::batch::simd::native_abi<double>,
-                                           thmc::batch::ContactBatch<double, thmc::feature::all>::InterleavedSpheres>;
+  using Batch = thmc::batch::LawBatch<Model, thmc::batch::simd::native_abi<double>>;
+  using Batcher = thmc::batch::LawPairBatcher<Batch, Batch::InterleavedSpheres>;
 
   /// pvector layout (summed over ranks by `compute pair thmc`).
   enum Extra {

@@ -111,10 +111,7 @@ compare(restart_continues_uninterrupted full second 3e-3 ${_after})
 #     the bit, as the second run of one process (restart_keeps_normalisation). A later `pair_style
 #     thmc normalisation published` overrides the file's reading (second_exact_as_published), and that
 #     differs from exact (restart_normalisation_matters: compare_tables must report differences, or
-#     the other two comparisons would not see the reading). A format-1 file (before the keyword; its
-#     writer always used published) is crafted from the format-2 one by alter_restart format1 (record
-#     format 2 -> 1, the normalisation int after update N removed): LAMMPS says it continues with
-#     published, and does (restart_format1_continues_published: the same table as the override).
+#     the other two comparisons would not see the reading).
 set(_restart exact.restart)
 run_sample(split_exact 1 -var mode split -var normalisation exact -var update 100)
 run_sample(first_exact 1 -var mode first -var normalisation exact -var update 100)
@@ -131,19 +128,7 @@ add_test(NAME ${_t}restart_normalisation_matters
 set_tests_properties(${_t}restart_normalisation_matters PROPERTIES
                      FIXTURES_REQUIRED "second_exact;second_exact_as_published"
                      PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
-add_test(NAME ${_t}alter_restart_format1
-         COMMAND thmc_lammps_alter_restart ${_runs}/exact.restart ${_runs}/altered_format1.restart format1)
-set_tests_properties(${_t}alter_restart_format1 PROPERTIES FIXTURES_REQUIRED exact_restart_file
-                     FIXTURES_SETUP altered_format1)
-add_test(NAME ${_t}run_second_format1
-         COMMAND ${_lmp} -in ${_deck} -log ${_runs}/second_format1.log -var mode second -var steps ${_steps}
-                 -var split ${_split} -var restart ${_runs}/altered_format1.restart
-                 -var out ${_runs}/second_format1.txt -var csv ${_runs}/second_format1.csv ${_lmp_args})
-set_tests_properties(${_t}run_second_format1 PROPERTIES FIXTURES_REQUIRED altered_format1
-                     FIXTURES_SETUP second_format1 ENVIRONMENT "${_mpi_env}"
-                     PASS_REGULAR_EXPRESSION "pair thmc: restart file '[^']*altered_format1.restart': settings of format 1, written before the normalisation keyword by a pair thmc that always used published: continuing with normalisation published"
-                     FAIL_REGULAR_EXPRESSION "ERROR")
-compare(restart_format1_continues_published second_exact_as_published second_format1 0 ${_after})
+
 
 # 2d. The restart with `normalisation geometric` (pair thmc's default reading: bonds about 9x weaker
 #     than published, 250 of the 1301 break, most in a cascade from step 1850 to 2200), written at
@@ -180,7 +165,7 @@ compare(kernel_batch_equals_scalar full full_scalar 0)
 
 # 3. Restart files that this build cannot continue: the restart of test 2, altered as another build
 #    (contact state of another size, feature composition, layout or parameter table), an older pair
-#    thmc (no layout record) or damage (another history length in fix neigh/history) would write it.
+#    thmc (no layout record; settings of format 2, before the library's fingerprint) or damage (another history length in fix neigh/history) would write it.
 #    LAMMPS must stop with the message that names what differs; the unaltered file runs (test 2).
 add_executable(thmc_lammps_alter_restart alter_restart.cpp)
 target_compile_options(thmc_lammps_alter_restart PRIVATE ${_thmc_lammps_warnings})
@@ -194,7 +179,9 @@ set(_refusal_coefficients "ERROR: pair thmc: restart file '[^']*altered_coeffici
 set(_refusal_legacy "ERROR: pair thmc: restart file '[^']*altered_legacy.restart': no pair thmc layout record .written by an older pair thmc")
 set(_refusal_history
     "ERROR: pair thmc: restart file '[^']*altered_history.restart': per-contact history .fix neigh/history. of [0-9]+ values per contact, this build stores [0-9]+")
-foreach(change state_doubles features layout coefficients legacy history)
+set(_refusal_format2
+    "ERROR: pair thmc: restart file '[^']*altered_format2.restart': settings of format 2, written by thmc [0-9.]+ before the contact-state fingerprint of the library and the bond part's own parameters")
+foreach(change state_doubles features layout coefficients legacy history format2)
   add_test(NAME ${_t}alter_restart_${change}
            COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_${change}.restart ${change})
   set_tests_properties(${_t}alter_restart_${change} PROPERTIES FIXTURES_REQUIRED restart_file

@@ -7,9 +7,8 @@
 //   coefficients   one pair_coeff parameter fewer per type pair (another parameter table)
 //   legacy         the layout record removed (a file of an older pair thmc)
 //   history        fix neigh/history's record: one more value of history per contact
-//   format1        the settings as pair thmc wrote them before the normalisation keyword: record
-//                  format 2 -> 1 and the normalisation int (after update N) removed, the rest of
-//                  the file unchanged (a file of that build, which always used published)
+//   format2        the record format one lower (3 -> 2: a file of a pair thmc from before the
+//                  library's fingerprint and the bond part's own parameters)
 // Exits 1, saying why, when the file does not hold exactly one record to change.
 #include <cstdint>
 #include <cstdio>
@@ -58,7 +57,7 @@ template <class T> void add(std::string& b, std::size_t at, T delta) {
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::cerr << "usage: thmc_lammps_alter_restart IN OUT state_doubles|features|layout|coefficients|legacy|history|format1\n";
+    std::cerr << "usage: thmc_lammps_alter_restart IN OUT state_doubles|features|layout|coefficients|legacy|history|format2\n";
     return 2;
   }
   const std::string in = argv[1], out = argv[2], change = argv[3];
@@ -77,33 +76,7 @@ int main(int argc, char** argv) {
     else if (change == "layout") add<std::uint64_t>(b, at + pair_layout, 1);
     else if (change == "coefficients") add<std::int32_t>(b, at + pair_coeffs, -1);
     else if (change == "legacy") b.erase(at, pair_record);
-    else if (change == "format1") {
-      // After the record: int environment/atom, three texts (int length, chars), int update N, int
-      // normalisation (format 2), double[8] counters (pair_thmc.cpp, write_restart_settings).
-      if (get<std::int32_t>(b, at + pair_format) != 2) {
-        std::cerr << "alter_restart: " << in << ": pair thmc settings of format " << get<std::int32_t>(b, at + pair_format)
-                  << ", expected 2\n";
-        return 1;
-      }
-      std::size_t p = at + pair_record + 4;
-      for (int k = 0; k < 3; ++k) {
-        const std::int32_t n = get<std::int32_t>(b, p);
-        if (n < 0 || n > 255) {
-          std::cerr << "alter_restart: " << in << ": an environment text of length " << n << "\n";
-          return 1;
-        }
-        p += 4 + static_cast<std::size_t>(n);
-      }
-      p += 4;  // update N
-      const std::int32_t reading = get<std::int32_t>(b, p);
-      if (reading < 0 || reading > 2) {
-        std::cerr << "alter_restart: " << in << ": normalisation " << reading << " (0 to 2)\n";
-        return 1;
-      }
-      b.erase(p, 4);
-      add<std::int32_t>(b, at + pair_format, -1);
-      std::cout << "alter_restart: format 2 -> 1, normalisation " << reading << " removed at byte " << p << "\n";
-    }
+    else if (change == "format2") add<std::int32_t>(b, at + pair_format, -1);
     else {
       std::cerr << "alter_restart: unknown change '" << change << "'\n";
       return 2;

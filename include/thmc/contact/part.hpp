@@ -93,6 +93,8 @@ struct ContactSums {
 struct NoParameters {};
 
 namespace detail {
+template <class T, class> struct same_type { using type = T; };
+template <class T, class D> using same_t = typename same_type<T, D>::type;  ///< T, dependent on D
 // A part's parameters inside the law's; a part without parameters adds no member (hosts write
 // parameters as bytes: nothing to pad).
 template <class P> struct BondParameterSlot { P bond{}; };
@@ -109,7 +111,7 @@ struct ContactParametersOf : detail::BondParameterSlot<BondParams>, detail::Damp
 
   /// The same parameters for the composition without the bond part (a bond-free law takes them).
   template <class B = BondParams, class = std::enable_if_t<!std::is_same_v<B, NoParameters>>>
-  THMC_HD operator ContactParametersOf<ParticleParams, NoParameters, DampingParams>() const noexcept {
+  THMC_HD operator ContactParametersOf<ParticleParams, detail::same_t<NoParameters, B>, DampingParams>() const noexcept {
     ContactParametersOf<ParticleParams, NoParameters, DampingParams> p;
     p.particle = particle;
     if constexpr (!std::is_same_v<DampingParams, NoParameters>) p.damping = this->damping;

@@ -5,6 +5,7 @@
 // descriptors (descriptors.hpp): no field of the state or parameter is listed here.
 #include <array>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "descriptors.hpp"
 #include "enums.hpp"
 #include "thmc/bond/law.hpp"
+#include "thmc/compositions.hpp"
 #include "thmc/contact/particle.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/host.hpp"
@@ -74,27 +76,13 @@ py::array kinematics_array(py::handle obj) {
 
 // ---- models ----------------------------------------------------------------------------------
 
-template <unsigned F>
-struct ModelName;
-template <>
-struct ModelName<thmc::feature::full> {
-  static constexpr const char* value = "full";
-};
-template <>
-struct ModelName<thmc::feature::particle_only> {
-  static constexpr const char* value = "particle_only";
-};
-template <>
-struct ModelName<thmc::feature::all> {
-  static constexpr const char* value = "all";
-};
-
-/// One ContactModel<double, F> as seen from Python: its state dtype and the batched operations.
-template <unsigned F>
+/// One named composition (thmc/compositions.hpp) as seen from Python: its state dtype and the
+/// batched operations.
+template <class Composition>
 struct Model {
-  using M = thmc::ContactModel<double, F>;
+  using M = typename Composition::template law<double>;
   using State = typename M::State;
-  static constexpr const char* name = ModelName<F>::value;
+  static constexpr const char* name = Composition::name;
   static inline PyObject* dtype_ptr = nullptr;
 
   static py::dtype dtype() { return py::reinterpret_borrow<py::dtype>(dtype_ptr); }
@@ -259,21 +247,49 @@ struct Model {
   }
 };
 
-using Full = Model<thmc::feature::full>;
-using ParticleOnly = Model<thmc::feature::particle_only>;
-using All = Model<thmc::feature::all>;
+/// The compositions Python binds: those of the library's list whose parameters are
+/// thmc.ContactParameters (linear grains) and that need no masses (no damping part).
+template <class C>
+constexpr bool bound = std::is_convertible_v<Params, typename C::template law<double>::Parameters> &&
+                       !C::template law<double>::has_damping;
+using Compositions = thmc::compositions::List;
+constexpr std::size_t kCompositions = std::tuple_size_v<Compositions>;
 
-const char* const kModels = "'full' (particle + bond, rolling, twisting), 'particle_only' or 'all' (full + "
-                            "environment updates)";
+/// Calls fn(Model<C>{}) for every bound composition.
+template <class Fn>
+void for_each_model(Fn&& fn) {
+  thmc::for_each_composition([&](auto c) {
+    if constexpr (bound<decltype(c)>) fn(Model<decltype(c)>{});
+  });
+}
 
-/// Calls fn(Model<F>{}) for the model named by a string.
+/// "'particle_only', 'full' or 'all'": from the list.
+std::string models_text() {
+  std::vector<std::string> items;
+  for_each_model([&](auto mo) { items.push_back("'" + std::string(decltype(mo)::name) + "'"); });
+  std::string t;
+  for (std::size_t k = 0; k < items.size(); ++k) t += (k == 0 ? "" : k + 1 == items.size() ? " or " : ", ") + items[k];
+  return t;
+}
+const std::string kModels = models_text();
+
+/// Calls fn(Model<C>{}) for the bound composition named by a string (I: position in the list).
+template <std::size_t I = 0, class Fn>
+auto with_model_name_at(const std::string& name, py::handle model, Fn&& fn)
+    -> decltype(fn(Model<thmc::compositions::Full>{})) {
+  if constexpr (I == kCompositions) {
+    throw_invalid_option("model", "= '" + std::string(py::str(model)) + "' (must be " + kModels + ")");
+  } else {
+    using C = std::tuple_element_t<I, Compositions>;
+    if constexpr (bound<C>)
+      if (name == C::name) return fn(Model<C>{});
+    return with_model_name_at<I + 1>(name, model, fn);
+  }
+}
 template <class Fn>
 auto with_model_name(py::handle model, Fn&& fn) {
   const std::string name = py::isinstance<py::str>(model) ? model.cast<std::string>() : std::string();
-  if (name == Full::name) return fn(Full{});
-  if (name == ParticleOnly::name) return fn(ParticleOnly{});
-  if (name == All::name) return fn(All{});
-  throw_invalid_option("model", "= '" + std::string(py::str(model)) + "' (must be " + kModels + ")");
+  return with_model_name_at(name, model, fn);
 }
 
 py::array structured(py::handle obj, const char* name) {
@@ -282,16 +298,22 @@ py::array structured(py::handle obj, const char* name) {
   return a;
 }
 
-/// Calls fn(Model<F>{}, array) for the model whose state dtype the array has.
+/// Calls fn(Model<C>{}, array) for the model whose state dtype the array has.
+template <std::size_t I = 0, class Fn>
+auto with_state_model_at(const py::array& a, Fn&& fn) -> decltype(fn(Model<thmc::compositions::Full>{}, a)) {
+  if constexpr (I == kCompositions) {
+    throw py::type_error("thmc: state must have dtype thmc.state_dtype(model), model " + kModels + "; got " +
+                         std::string(py::str(py::object(a.dtype()))) + " (create states with thmc.contact_state)");
+  } else {
+    using C = std::tuple_element_t<I, Compositions>;
+    if constexpr (bound<C>)
+      if (a.dtype().equal(Model<C>::dtype())) return fn(Model<C>{}, a);
+    return with_state_model_at<I + 1>(a, fn);
+  }
+}
 template <class Fn>
 auto with_state_model(py::handle states, Fn&& fn) {
-  py::array a = structured(states, "state");
-  const py::dtype dt = a.dtype();
-  if (dt.equal(Full::dtype())) return fn(Full{}, a);
-  if (dt.equal(ParticleOnly::dtype())) return fn(ParticleOnly{}, a);
-  if (dt.equal(All::dtype())) return fn(All{}, a);
-  throw py::type_error("thmc: state must have dtype thmc.state_dtype(model), model " + std::string(kModels) +
-                       "; got " + std::string(py::str(py::object(dt))) + " (create states with thmc.contact_state)");
+  return with_state_model_at(structured(states, "state"), fn);
 }
 
 std::vector<ssize> shape_of(py::handle shape) {
@@ -342,9 +364,7 @@ std::string state_dtype_doc() {
     before = fields;
     before_name = Mo::name;
   };
-  add(ParticleOnly{});
-  add(Full{});
-  add(All{});
+  for_each_model(add);
   return s + ".";
 }
 
@@ -386,9 +406,7 @@ void init_law_testing(py::module_& t) {
 
 void init_law(py::module_& m) {
   build_kinematics_dtype();
-  Full::build();
-  ParticleOnly::build();
-  All::build();
+  for_each_model([](auto mo) { decltype(mo)::build(); });
   m.attr("kinematics_dtype") = kinematics_dtype();
 
   // ---- parameters ----
