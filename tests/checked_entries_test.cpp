@@ -97,3 +97,27 @@ TEST(CheckedEntries, TimeStepAndSizeEffectAndZoneBoundary) {
 }
 
 }  // namespace
+
+// A damped law's checked step takes the masses, refuses a non-positive one, and returns what the
+// unchecked step returns.
+TEST(CheckedEntries, StepWithMasses) {
+  using Damped = thmc::compositions::Damped::law<double>;
+  Damped::Parameters p{};
+  p.damping.normal_coefficient = 0.5;
+  thmc::PairKinematics<double> k{};
+  k.position_j = {1.9e-4, 0, 0};
+  k.velocity_i = {0.1, 0, 0};
+  k.radius_i = k.radius_j = 1e-4;
+  const thmc::PairMass<double> m{1e-8, 2e-8};
+  const auto a = thmc::checked_step<Damped>(p, Damped::State{}, k, m, 1e-9, 3);
+  const auto b = Damped::step(p, Damped::State{}, k, m, 1e-9, 3);
+  EXPECT_EQ(a.forces.force_i.x, b.forces.force_i.x);
+  EXPECT_NE(a.forces.force_i.x, Damped::step(p, Damped::State{}, k, thmc::PairMass<double>{1e-8, 1e-7}, 1e-9, 3).forces.force_i.x);
+  EXPECT_EQ(refused([&] { thmc::checked_step<Damped>(p, Damped::State{}, k, thmc::PairMass<double>{0.0, 1e-8}, 1e-9, 3); }),
+            "mass.mass_i");
+  EXPECT_EQ(refused([&] { thmc::checked_step<Damped>(p, Damped::State{}, k, thmc::PairMass<double>{1e-8, -1.0}, 1e-9, 3); }),
+            "mass.mass_j");
+  // A plane partner: mass_j = +inf.
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_NO_THROW(thmc::checked_step<Damped>(p, Damped::State{}, k, thmc::PairMass<double>{1e-8, inf}, 1e-9, 3));
+}

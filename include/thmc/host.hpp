@@ -269,14 +269,20 @@ void validate_time_step(Real dt) {
 /// Inputs that pass their checks can still lie beyond the range where the step is representable
 /// (a stored force of 1e300 N, a stiffness ratio of 1e-310): then the forces or the new state are
 /// not finite, and checked_step throws instead of returning them.
+/// With the pair's masses (kg, > 0; mass_j = +inf for a plane), which a law with damping needs.
 template <class Model, class Real>
 typename Model::StepResult checked_step(const typename Model::Parameters& params, const typename Model::State& old,
-                                        const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) {
+                                        const PairKinematics<Real>& kin, const PairMass<Real>& mass, Real dt,
+                                        std::int64_t step_index) {
   validate(params);
   validate_state(old);
   validate(kin);
   validate_time_step(dt);
-  const typename Model::StepResult r = Model::step(params, old, kin, dt, step_index);
+  if constexpr (Model::has_damping) {
+    detail::require_positive("mass.mass_i", mass.mass_i, "kg");
+    if (!(mass.mass_j > Real(0))) detail::throw_invalid("mass.mass_j", mass.mass_j, "kg", "must be > 0 (+inf for a plane)");
+  }
+  const typename Model::StepResult r = Model::step(params, old, kin, mass, dt, step_index);
   bool finite = true;
   Real bad = Real(0);
   auto check = [&finite, &bad](Real x) {
@@ -302,6 +308,13 @@ typename Model::StepResult checked_step(const typename Model::Parameters& params
                           "must be finite: the parameters, state, kinematics or dt lie beyond the range where the "
                           "step is representable");
   return r;
+}
+template <class Model, class Real>
+typename Model::StepResult checked_step(const typename Model::Parameters& params, const typename Model::State& old,
+                                        const PairKinematics<Real>& kin, Real dt, std::int64_t step_index) {
+  static_assert(!Model::has_damping, "thmc::checked_step: a law with damping needs the masses: checked_step(params, "
+                                     "state, kinematics, PairMass{m_i, m_j}, dt, step_index)");
+  return checked_step<Model>(params, old, kin, PairMass<Real>{Real(1), Real(1)}, dt, step_index);
 }
 
 /// Model::create_bond with its inputs checked (for input from outside): the state
