@@ -30,7 +30,8 @@
 
 namespace thmc {
 
-template <class Real, class Particle, class Bond = NoBond<Real>, class Damping = NoDamping<Real>>
+template <class Real, class Particle, class Bond = NoBond<Real>, class Damping = NoDamping<Real>,
+          class Timing = HalfStepVelocities>
 struct ContactLaw {
   static_assert(std::is_floating_point_v<Real>, "thmc::ContactModel: Real must be a floating-point type");
   static_assert(detail::check_parts<Particle, Bond, Damping>());
@@ -39,6 +40,7 @@ struct ContactLaw {
   using particle_part = Particle;
   using bond_part = Bond;
   using damping_part = Damping;
+  using velocity_timing = Timing;  ///< when the host's velocities are taken (thmc/contact/kinematics.hpp)
   using Parameters =
       ContactParametersOf<typename Particle::Parameters, typename Bond::Parameters, typename Damping::Parameters>;
 
@@ -47,6 +49,7 @@ struct ContactLaw {
   static constexpr bool has_bond = Bond::is_bond;
   static constexpr bool has_environment_updates = has_bond && Bond::has_environment_updates;
   static constexpr bool has_damping = Damping::is_damping;
+  static constexpr bool half_step_velocities = Timing::half_step;
 
   /// The state over lane type L (thmc/math/lane.hpp): the frame, then the parts' slices.
   /// StateOf<Real> is the per-contact State; StateOf<pack> the SoA block of thmc/batch.hpp.
@@ -201,8 +204,8 @@ struct ContactLaw {
     const L closing = lane::select(first, L(0), old.gap - f.gap);
     s.normal = n;
     s.gap = f.gap;
-    const HistoryRotation<L> rotation = history_rotation(old_normal, f, dt);
-    const ContactFrame<L> rates = mid_step_rates(f, rotation, closing);
+    const HistoryRotation<L> rotation = history_rotation<L, Timing::half_step>(old_normal, f, dt);
+    const ContactFrame<L> rates = mid_step_rates<Timing::half_step>(f, rotation, closing);
     const ContactStep<L> c{rates, rotation, radius_i, radius_j, dt, step_index, closing, effective_mass};
     ContactSums<L> sums;
     const ParticleContact<L> contact = Particle::step(params, old, s, c, sums);
@@ -234,6 +237,8 @@ inline constexpr unsigned twisting = 2u;             ///< twisting resistance (p
 inline constexpr unsigned bond = 4u;                 ///< the hydrate bond part
 inline constexpr unsigned environment_updates = 8u;  ///< bond properties may follow a changing T, P, w
 inline constexpr unsigned damping = 16u;             ///< viscous dashpots (contact/damping.hpp); off in `all`
+/// the host passes on-step velocities v_n (OnStepVelocities); without it, v_(n-1/2) (the default)
+inline constexpr unsigned on_step_velocities = 32u;
 inline constexpr unsigned particle_only = rolling | twisting;
 inline constexpr unsigned full = rolling | twisting | bond;
 inline constexpr unsigned all = full | environment_updates;
@@ -251,7 +256,9 @@ struct bond_part_for<Real, Features, false> {
 };
 template <class Real, unsigned Features, class Particle>
 using law_for = ContactLaw<Real, Particle, typename bond_part_for<Real, Features>::type,
-                           std::conditional_t<(Features & feature::damping) != 0, ViscousDamping<Real>, NoDamping<Real>>>;
+                           std::conditional_t<(Features & feature::damping) != 0, ViscousDamping<Real>, NoDamping<Real>>,
+                           std::conditional_t<(Features & feature::on_step_velocities) != 0, OnStepVelocities,
+                                              HalfStepVelocities>>;
 }  // namespace detail
 
 /// Run-constant parameters of the Table 2 law (linear grains and the hydrate bond), validated once
@@ -267,7 +274,8 @@ template <class Real, unsigned Features = feature::full,
 struct ContactModel
     : detail::law_for<Real, Features,
                       ParticleTemplate<Real, (Features & feature::rolling) != 0, (Features & feature::twisting) != 0>> {
-  static_assert((Features & ~(feature::all | feature::damping)) == 0, "thmc::ContactModel: unknown feature bit");
+  static_assert((Features & ~(feature::all | feature::damping | feature::on_step_velocities)) == 0,
+                "thmc::ContactModel: unknown feature bit");
   static_assert(!(Features & feature::environment_updates) || (Features & feature::bond),
                 "thmc::ContactModel: feature::environment_updates needs feature::bond");
 };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "support/pair_motion.hpp"
 
@@ -267,23 +268,26 @@ TEST(ContactLaw, SwappingTheSpheresMirrorsForcesAndTorques) {
   EXPECT_LT(thmc::norm(a.forces.torque_j - b.forces.torque_i), 1e-12 * t);
 }
 
-TEST(ContactLaw, LoadedContactIsObjectiveUnderLargeRigidRotations) {
-  // Load the bond (and the overlapping particle part) in shear, rolling and twisting; then rotate
-  // the whole pair rigidly through large angles: magnitudes unchanged, vectors rotate with it.
-  const auto p = defaults();
+// Load the bond (and the overlapping particle part) in shear, rolling and twisting; then rotate
+// the whole pair rigidly through large angles: magnitudes unchanged, vectors rotate with it. Each
+// velocity convention with the law for it: a half-step host passes the chord velocities
+// (x_n - x_(n-1)) / dt, an on-step host the exact velocities at x_n.
+template <class Model>
+void expect_objective_under_rigid_rotation(bool chord_velocities) {
+  const typename Model::Parameters p = defaults();
   const double ri = 1e-4, rj = 1.3e-4, dt = 1e-7;
   auto k = thmc_test::pair_at(ri, rj, ri + rj - 2e-7, {0, 0, 1});
   auto b = thmc_test::test_bond(2e5, 1e-4, 1e3, 1e4, 9e-5);  // strong: stays intact
-  Full::StepResult out = Full::step(p, Full::create_bond(Full::State{}, b), k, 0.0, 0);
+  typename Model::StepResult out = Model::step(p, Model::create_bond(typename Model::State{}, b), k, 0.0, 0);
   k.velocity_i = {0.2, 0.08, 0.05};  // ~4e-7 m of shear and 1e-7 m of normal displacement
   k.angular_velocity_i = {500, -300, 800};
   for (int i = 0; i < 20; ++i) {
     thmc_test::drift(k, dt);
-    out = Full::step(p, out.state, k, dt, i);
+    out = Model::step(p, out.state, k, dt, i);
   }
   k.velocity_i = {};
   k.angular_velocity_i = {};
-  const Full::State loaded = out.state;
+  const typename Model::State loaded = out.state;
   ASSERT_GT(thmc::norm(loaded.bond_shear_force), 0.0);
   ASSERT_GT(thmc::norm(loaded.particle_rolling_moment), 0.0);
   ASSERT_NE(loaded.bond_twisting_moment, 0.0);
@@ -292,26 +296,39 @@ TEST(ContactLaw, LoadedContactIsObjectiveUnderLargeRigidRotations) {
   const double omega = 2e4;  // rad/s: 2e-3 rad per step
   const int steps = 10000;   // 20 rad in total
   const V xi0 = k.position_i, xj0 = k.position_j, c{0.3e-4, -0.2e-4, 0.5e-4};
-  Full::StepResult rot{};
+  typename Model::StepResult rot{};
   rot.state = loaded;
   for (int s = 1; s <= steps; ++s) {
     const double a = omega * dt * s;
+    const V before_i = k.position_i, before_j = k.position_j;
     k.position_i = c + thmc_test::rotate(xi0 - c, axis, a);
     k.position_j = c + thmc_test::rotate(xj0 - c, axis, a);
-    k.velocity_i = thmc::cross(axis * omega, k.position_i - c);
-    k.velocity_j = thmc::cross(axis * omega, k.position_j - c);
+    if (chord_velocities) {
+      k.velocity_i = (k.position_i - before_i) * (1 / dt);
+      k.velocity_j = (k.position_j - before_j) * (1 / dt);
+    } else {
+      k.velocity_i = thmc::cross(axis * omega, k.position_i - c);
+      k.velocity_j = thmc::cross(axis * omega, k.position_j - c);
+    }
     k.angular_velocity_i = k.angular_velocity_j = axis * omega;
-    rot = Full::step(p, rot.state, k, dt, 100 + s);
+    rot = Model::step(p, rot.state, k, dt, 100 + s);
   }
   const double a = omega * dt * steps;
+  // Tolerances: the frame follows the pair to third order per step (smallest rotation + spin about
+  // the normal): 1.9e-6 after 20 rad in 2e-3 rad steps. A half-step host's shear springs also see
+  // the chord of each step's turn against the arc its spins turn, d delta^3 / 24 per step (1.2e-3
+  // of the force after 20 rad here; the law before this form: 6x, the history turned with the
+  // pair at b but incremented at m).
+  const bool shear_chord = chord_velocities;
   auto expect_rotated = [&](const V& now, const V& before, const char* what) {
     const double m = thmc::norm(before);
-    EXPECT_NEAR(thmc::norm(now), m, 1e-12 * m) << what;
-    // The frame follows the pair to third order per step (smallest rotation + spin about the
-    // normal): 1.9e-6 after 20 rad in 2e-3 rad steps.
-    EXPECT_LT(thmc::norm(now - thmc_test::rotate(before, axis, a)), 1e-5 * m) << what;
-    std::printf("%s: |F| rel change %.3g, direction error %.3g\n", what, thmc::norm(now) / m - 1,
-                thmc::norm(now - thmc_test::rotate(before, axis, a)) / m);
+    const bool shear = std::string(what).find("shear") != std::string::npos;
+    const double magnitude_tol = shear && shear_chord ? 2e-3 : 1e-12;
+    const double direction_tol = shear && shear_chord ? 2.5e-3 : 1e-5;
+    EXPECT_NEAR(thmc::norm(now), m, magnitude_tol * m) << what;
+    EXPECT_LT(thmc::norm(now - thmc_test::rotate(before, axis, a)), direction_tol * m) << what;
+    std::printf("%s, %s: |F| rel change %.3g, direction error %.3g\n", Model::velocity_timing::name, what,
+                thmc::norm(now) / m - 1, thmc::norm(now - thmc_test::rotate(before, axis, a)) / m);
   };
   expect_rotated(rot.state.bond_shear_force, loaded.bond_shear_force, "bond shear");
   expect_rotated(rot.state.particle_shear_force, loaded.particle_shear_force, "particle shear");
@@ -320,6 +337,12 @@ TEST(ContactLaw, LoadedContactIsObjectiveUnderLargeRigidRotations) {
   EXPECT_NEAR(rot.state.bond_twisting_moment, loaded.bond_twisting_moment, 1e-12 * std::fabs(loaded.bond_twisting_moment));
   ASSERT_GT(loaded.bond_normal_force, 0.0);
   EXPECT_NEAR(rot.state.bond_normal_force, loaded.bond_normal_force, 1e-12 * loaded.bond_normal_force);
+}
+
+TEST(ContactLaw, LoadedContactIsObjectiveUnderLargeRigidRotations) {
+  expect_objective_under_rigid_rotation<Full>(true);
+  expect_objective_under_rigid_rotation<thmc::ContactModel<double, thmc::feature::full | thmc::feature::on_step_velocities>>(
+      false);
 }
 
 TEST(ContactLaw, SwitchedOffFeaturesTakeNoSpace) {

@@ -380,7 +380,7 @@ TEST(TimeStepBounds, EstimateAgainstExactStepAndLeapfrogInstability) {
 
 // The estimate is the stability limit of the pair linearised about rest. A bonded pair that also
 // spins rigidly about its line of centres (spin rate a fraction of w_max) is printed for
-// docs/physics.md section 12: there leapfrog integration of the law becomes unstable below it.
+// docs/physics.md section 12: leapfrog integration of the law keeps the bound there too.
 TEST(TimeStepBounds, SpinningBondedPairAgainstTheEstimate) {
   for (const double ratio : {1.0, 10.0}) {
     const double ri = 1e-4, rj = ri / ratio, gap = 0.02 * rj;
@@ -402,6 +402,10 @@ TEST(TimeStepBounds, SpinningBondedPairAgainstTheEstimate) {
                   spin, hi);
       if (spin == 0) {
         EXPECT_NEAR(hi, 1.0, 1e-6);
+      } else {
+        // The law centred in time (docs/physics.md section 11) keeps the estimate's bound for a
+        // spinning pair (the law before it: 0.62 of it at 1e-3 w_max, equal spheres).
+        EXPECT_GT(hi, 0.999);
       }
     }
   }

@@ -85,6 +85,29 @@ THMC_HD THMC_INLINE ContactFrame<L> contact_frame(const PairKinematics<L>& k,
   return f;
 }
 
+/// When a host's velocities are taken, relative to the positions x_n it passes (docs/physics.md
+/// section 11). The law is centred in time for one convention; pick the one your host has.
+/// HalfStepVelocities (the default): v_(n-1/2) = (x_n - x_(n-1)) / dt, as leapfrog, and velocity
+/// Verlet as LAMMPS runs it (forces after the drift, with the half-kicked velocity), pass.
+struct HalfStepVelocities {
+  static constexpr bool half_step = true;
+  static constexpr const char* name = "half_step";
+};
+/// OnStepVelocities: velocities of the same instant as x_n (v_n, or an estimate such as
+/// v_(n-1/2) + a_(n-1) dt / 2). Its explicit time step is 1/sqrt(2) of the half-step one
+/// (velocity_timing_step_factor).
+struct OnStepVelocities {
+  static constexpr bool half_step = false;
+  static constexpr const char* name = "on_step";
+};
+/// The factor on pair_critical_time_step for a host of velocity timing T: 1 for half-step
+/// velocities (leapfrog's omega dt < 2), 1/sqrt(2) for on-step ones (omega dt < sqrt(2) for a
+/// rate spring driven by v_(n-1/2) + a_(n-1) dt / 2; docs/physics.md section 12).
+template <class T>
+constexpr double velocity_timing_step_factor() noexcept {
+  return T::half_step ? 1.0 : 0.70710678118654752440;
+}
+
 /// The rotation that carries tangential history vectors from the previous contact frame into the
 /// current one: the smallest rotation taking the old normal a onto the new normal b, then the
 /// pair's spin about b over dt. A rotation, not a projection, so magnitudes are kept. Built once
@@ -96,6 +119,8 @@ struct HistoryRotation {
   Vec3<Real> normal;      ///< b, the new normal
   Real cos_minus_1;       ///< cos(spin angle) - 1
   Real sin_spin;          ///< sin(spin angle)
+  Real half_cos_minus_1;  ///< cos(spin angle / 2) - 1: carries the mid-step rates to the step's end
+  Real half_sin;          ///< sin(spin angle / 2)
 };
 
 namespace detail {
@@ -103,22 +128,26 @@ namespace detail {
 // by value, so nothing of the inlined step has to live in memory for it.
 template <class L>
 struct SpinTerms {
-  L cos_minus_1, sin_spin;
+  L cos_minus_1, sin_spin, half_cos_minus_1, half_sin;
 };
 template <class L, class M>
 THMC_HD THMC_NOINLINE SpinTerms<L> exact_spin(SpinTerms<L> t, const L angle, const M large) noexcept {
   using Real = lane::scalar_t<L>;
   lane::for_each_lane(large, [&](std::size_t l) {
     const Real al = lane::get(angle, l);
-    const Real h = std::sin(al / 2);
+    const Real h = std::sin(al / 2), q = std::sin(al / 4);
     lane::set(t.cos_minus_1, l, Real(-2) * h * h);
     lane::set(t.sin_spin, l, std::sin(al));
+    lane::set(t.half_cos_minus_1, l, Real(-2) * q * q);
+    lane::set(t.half_sin, l, h);
   });
   return t;
 }
 }  // namespace detail
 
-template <class L>
+/// With HalfStep, the half-angle terms that carry a half-step host's mid-step rates to the end of
+/// the step too (mid_step_rates; zero otherwise: an on-step host's rates are of the step's end).
+template <class L, bool HalfStep = true>
 THMC_HD THMC_INLINE HistoryRotation<L> history_rotation(const Vec3<L>& old_normal, const ContactFrame<L>& f,
                                                    const L& dt) noexcept {
   using Real = lane::scalar_t<L>;
@@ -137,10 +166,22 @@ THMC_HD THMC_INLINE HistoryRotation<L> history_rotation(const Vec3<L>& old_norma
   const auto small = a2 < L(Real(1e-6));
   r.cos_minus_1 = -a2 * (L(Real(0.5)) - a2 / L(24));
   r.sin_spin = angle * (L(1) - a2 / L(6) + a2 * a2 / L(120));
+  if constexpr (HalfStep) {
+    const L h2 = a2 * L(Real(0.25));
+    r.half_cos_minus_1 = -h2 * (L(Real(0.5)) - h2 / L(24));
+    r.half_sin = angle * L(Real(0.5)) * (L(1) - h2 / L(6) + h2 * h2 / L(120));
+  } else {
+    r.half_cos_minus_1 = r.half_sin = L(0);
+  }
   if (!lane::all(small)) {
-    const detail::SpinTerms<L> t = detail::exact_spin(detail::SpinTerms<L>{r.cos_minus_1, r.sin_spin}, angle, !small);
+    const detail::SpinTerms<L> t = detail::exact_spin(
+        detail::SpinTerms<L>{r.cos_minus_1, r.sin_spin, r.half_cos_minus_1, r.half_sin}, angle, !small);
     r.cos_minus_1 = t.cos_minus_1;
     r.sin_spin = t.sin_spin;
+    if constexpr (HalfStep) {
+      r.half_cos_minus_1 = t.half_cos_minus_1;
+      r.half_sin = t.half_sin;
+    }
   }
   return r;
 }
@@ -166,7 +207,7 @@ THMC_HD THMC_INLINE Vec3<L> rotate_history(const HistoryRotation<L>& r, Vec3<L> 
 /// shear spring by about half the turn per step: a non-conservative coupling that pumps energy
 /// into a spinning bonded pair (docs/physics.md section 11). `closing` is the last gap minus the
 /// current one (m). With a == b and closing == 0 the rates are those of f, up to rounding.
-template <class L>
+template <bool HalfStep = true, class L>
 THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, const HistoryRotation<L>& r,
                                               const L& closing) noexcept {
   // For a vector x = x_t + x_n b (x_t tangential to b), the part tangential to m, without its
@@ -179,9 +220,22 @@ THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, con
   const L h = L(Real(0.5)) * r.tilt_scale;
   const Vec3<L> e = a - b * dot(a, b);
   // Slip with both levers moved to the mid-step gap (each by closing / 4).
-  const Vec3<L> slip = f.tangential_velocity + cross(f.mean_angular_velocity, b) * (L(Real(0.5)) * closing);
+  Vec3<L> slip = f.tangential_velocity + cross(f.mean_angular_velocity, b) * (L(Real(0.5)) * closing);
+  L approach = f.approach_rate;
+  if constexpr (HalfStep) {
+    // A half-step host's spins act over the step about the mid-step normal m = (a + b) sqrt(h),
+    // as its velocities do: (l_i w_i + l_j w_j) x (m - b) is added, with
+    // l_i w_i + l_j w_j = (l_i + l_j) w_mean + (l_i - l_j) (w_i - w_j) / 2 (its part along b
+    // joins the approach rate, x_n below).
+    const Vec3<L> spin_sum = f.mean_angular_velocity * (f.lever_i + f.lever_j) +
+                             (f.rolling_rate + b * f.twisting_rate) * (L(Real(0.5)) * (f.lever_i - f.lever_j));
+    const Vec3<L> turn = cross(spin_sum, lane::select(h > L(0), r.normal_sum * lane::sqrt(h) - b, lane::zero3<L>()));
+    const L turn_normal = dot(turn, b);
+    slip += turn - b * turn_normal;
+    approach += turn_normal;
+  }
   const L a_roll = dot(a, f.rolling_rate);
-  m.tangential_velocity = slip - e * (dot(a, slip) * h + L(Real(0.5)) * f.approach_rate);
+  m.tangential_velocity = slip - e * (dot(a, slip) * h + L(Real(0.5)) * approach);
   m.rolling_rate = f.rolling_rate - e * (a_roll * h + L(Real(0.5)) * f.twisting_rate);
   // Along m: (a + b) . w / |a + b|, |a + b| = 1 / sqrt(h); along b for a reversed normal (h = 0).
   const auto tilted = h > L(0);
@@ -190,6 +244,14 @@ THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, con
   m.twisting_rate = lane::all(tilted) ? (a_roll + f.twisting_rate / r.tilt_scale) * lane::sqrt(h)
                                       : lane::select(tilted, (a_roll + f.twisting_rate / r.tilt_scale) * lane::sqrt(h),
                                                      f.twisting_rate);
+  if constexpr (HalfStep) {
+    // The rates of a half-step host are those of the middle of the step: the increments they make
+    // are carried to its end by the second half of the spin about b, as the history is carried by
+    // the whole of it (rotate_history). Incremented unrotated, a spring lags the turn by half a
+    // step, which feeds a spinning pair's vibration every radian it turns.
+    m.tangential_velocity += m.tangential_velocity * r.half_cos_minus_1 + cross(b, m.tangential_velocity) * r.half_sin;
+    m.rolling_rate += m.rolling_rate * r.half_cos_minus_1 + cross(b, m.rolling_rate) * r.half_sin;
+  }
   return m;
 }
 
