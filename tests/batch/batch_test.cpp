@@ -22,6 +22,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/same_fields.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -292,15 +294,7 @@ struct Coverage {
   long long by_mode[2][4] = {};
 };
 
-// Every field bit for bit (padding bytes, which a copy need not keep, are not compared).
-template <class State>
-bool same_fields(const State& a, const State& b) {
-  bool same = true;
-  thmc::for_each_field_of([&](const thmc::FieldInfo&, const auto& x, const auto& y) {
-    same = same && std::memcmp(&x, &y, sizeof x) == 0;
-  }, a, b);
-  return same;
-}
+using thmc_test::same_fields;
 
 template <class Real, unsigned Features, class Abi, template <class, bool, bool> class Grains = thmc::LinearParticle>
 void run_equality(const char* label, std::size_t divisor) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/pair_motion.hpp"
+#include "support/same_fields.hpp"
 
 // A tension cut-off: the bond breaks when F_n <= -R_nt (normal) or when |F_s| >= R_nt (shear),
 // whatever the moments; one side only.
@@ -51,15 +52,7 @@ using Cutoff = thmc::ContactLaw<double, thmc::LinearParticle<double, true, true>
                                 thmc::HydrateBond<double, true, true, false, TensionCutoff>>;
 using Elliptic = thmc::ContactModel<double, thmc::feature::full>;
 
-// Every field bit for bit (padding bytes, which a copy need not keep, are not compared).
-template <class State>
-bool same_fields(const State& a, const State& b) {
-  bool same = true;
-  thmc::for_each_field_of([&](const thmc::FieldInfo&, const auto& x, const auto& y) {
-    same = same && std::memcmp(&x, &y, sizeof x) == 0;
-  }, a, b);
-  return same;
-}
+using thmc_test::same_fields;
 
 TEST(FailureCriterion, ItsModesNameTheTalliesAndTheStateCodes) {
   using Counts = thmc::BreakageCountsOf<TensionCutoff>;
