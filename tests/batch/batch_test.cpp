@@ -547,6 +547,12 @@ THMC_BATCH_CASE(FloatParticleOnlyDamping, float, feature::particle_only | featur
 THMC_BATCH_HM_CASE(HertzMindlinDoubleFullDamping, double, feature::full | feature::damping, simd::native_abi<double>, 4)
 THMC_BATCH_HM_CASE(HertzMindlinFloatAllDamping, float, feature::all | feature::damping, simd::native_abi<float>, 4)
 
+// The on-step law (hosts that pass v_n).
+THMC_BATCH_CASE(DoubleAllOnStep, double, feature::all | feature::on_step_velocities, simd::native_abi<double>, 4)
+THMC_BATCH_CASE(DoubleFullOnStepEightLanes, double, feature::full | feature::on_step_velocities, Double8, 4)
+THMC_BATCH_HM_CASE(HertzMindlinFloatFullOnStep, float, feature::full | feature::on_step_velocities,
+                   simd::native_abi<float>, 4)
+
 // AoS <-> SoA: a state and kinematics survive the round trip bit for bit, remainder lanes repeat
 // contact 0, and store writes only the first count contacts.
 TEST(BatchLayout, RoundTripAndRemainder) {
