@@ -71,7 +71,8 @@ else()
 endif()
 
 # Invalid compile-time configurations must fail to build with a readable message.
-foreach(case environment_without_bond integer_real part_without_state damping_without_masses)
+foreach(case environment_without_bond integer_real part_without_state damping_without_masses
+             batcher_temporary_parameters)
   add_executable(thmc_compile_fail_${case} EXCLUDE_FROM_ALL compile_fail/${case}.cpp)
   target_link_libraries(thmc_compile_fail_${case} PRIVATE thmc::thmc)
   add_test(NAME compile_fail_${case}
@@ -85,3 +86,5 @@ set_tests_properties(compile_fail_part_without_state PROPERTIES
   PASS_REGULAR_EXPRESSION "the particle part needs `template <class L> using StateOf`")
 set_tests_properties(compile_fail_damping_without_masses PROPERTIES
   PASS_REGULAR_EXPRESSION "a law with damping needs the masses")
+set_tests_properties(compile_fail_batcher_temporary_parameters PROPERTIES
+  PASS_REGULAR_EXPRESSION "use of deleted function")

@@ -299,6 +299,12 @@ class LawPairBatcher {
     tag_[count_] = tag;
     if (++count_ == width) flush(sink);
   }
+  /// The parameters are kept by address until the batch runs: a temporary (such as the full
+  /// ContactParameters converted for a bond-free law) would dangle, and is refused. Convert once,
+  /// into a Parameters object that outlives the batch.
+  template <class Sink>
+  void add(const Parameters&& params, std::uint32_t i, std::uint32_t j, const State& state, std::size_t tag,
+           Sink&& sink) = delete;
 
   /// Runs the queued contacts (fewer than W: the other lanes are padding, computed and dropped).
   template <class Sink>

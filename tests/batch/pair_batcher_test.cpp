@@ -128,6 +128,7 @@ template <class Batcher, class SphereArrays, class Model>
 void batched_forces(Host<typename Model::State>& h, const SphereArrays& spheres,
                     const thmc::ContactParameters<double>& params, double dt, std::int64_t step) {
   using State = typename Model::State;
+  const typename Model::Parameters law_params = params;  // the law's own (bond-free: no bond group)
   std::fill(h.f.begin(), h.f.end(), Vec{});
   std::fill(h.t.begin(), h.t.end(), Vec{});
   Batcher batcher(spheres, dt, step);
@@ -145,7 +146,7 @@ void batched_forces(Host<typename Model::State>& h, const SphereArrays& spheres,
   for (std::size_t p = 0; p < h.pairs.size(); ++p) {
     const auto [i, j] = h.pairs[p];
     if (!needs_law<Model>(h.states[p], h.x[i], h.x[j], h.r[i] + h.r[j])) continue;
-    batcher.add(params, i, j, h.states[p], p, sink);
+    batcher.add(law_params, i, j, h.states[p], p, sink);
   }
   batcher.flush(sink);
   EXPECT_EQ(batcher.pending(), 0u);
