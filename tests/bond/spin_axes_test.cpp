@@ -126,7 +126,8 @@ TEST(SpinAxes, NoGrowthPerRadianUnderLeapfrog) {
       // Sized for the CI budget (the steps grow as 1 / (omega fraction)); THMC_SPIN_SWEEP=1: all, 1e4 rad.
       const bool run = sweep() || (fraction >= 0.5 && rate.omega >= 1e3) || (fraction == 0.9) ||
                        (fraction == 0.1 && rate.omega == 1e5);
-      if (!run || (sanitized && fraction < 0.9)) continue;
+      // Under the sanitizers (memory, not physics): 1e5 rad/s at 0.9 only.
+      if (!run || (sanitized && (fraction < 0.9 || rate.omega < 1e5))) continue;
       for (Axis a : {Axis::own, Axis::normal, Axis::oblique})
         for (Perturbation p : {Perturbation::rolling, Perturbation::lateral, Perturbation::twist, Perturbation::stretch}) {
           const SpinRun s = spin<HalfStep>(rate.omega, fraction, sweep() ? 1e4 : rate.angle, a, p, false);
