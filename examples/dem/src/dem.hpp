@@ -364,14 +364,6 @@ enum Offset : std::size_t {
 /// CRC-32 (IEEE 802.3, reflected, as zlib's crc32): continues from `crc` (0 for a new sum).
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
 
-/// FNV-1a 64 (the library's hasher of layout fingerprints).
-using Fnv1a = thmc::Fnv1a64;
-
-/// The layout of a contact state as its descriptors give it (thmc::state_layout_fingerprint).
-template <class S>
-std::uint64_t state_layout() {
-  return thmc::state_layout_fingerprint<S>();
-}
 }  // namespace checkpoint_format
 
 }  // namespace dem

@@ -142,7 +142,7 @@ constexpr std::uint32_t library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERS
 // Sizes and alignments of every other record the checkpoint stores as bytes, and the parameter
 // structs' fields by name and place (from the library's parameter tables).
 std::uint64_t record_layout() {
-  fmt::Fnv1a h;
+  thmc::Fnv1a64 h;
   auto record = [&](const char* name, std::size_t size, std::size_t align) {
     h.add(name);
     h.add(size);
@@ -212,8 +212,8 @@ std::size_t check_checkpoint(const std::string& b, const std::string& source) {
     fail("contact state of " + std::to_string(state_size) + " bytes, this build's has " + std::to_string(sizeof(State)) +
          versions + ": the checkpoint cannot be continued by this build");
   const std::uint64_t state_layout = get<std::uint64_t>(b, fmt::state_layout_at);
-  if (state_layout != fmt::state_layout<State>())
-    fail("contact-state layout " + hex(state_layout) + " differs from this build's " + hex(fmt::state_layout<State>()) +
+  if (state_layout != thmc::state_layout_fingerprint<State>())
+    fail("contact-state layout " + hex(state_layout) + " differs from this build's " + hex(thmc::state_layout_fingerprint<State>()) +
          " (fields added, renamed, retyped or moved)" + versions + ": the checkpoint cannot be continued by this build");
   const std::uint64_t records = get<std::uint64_t>(b, fmt::record_layout_at);
   if (records != record_layout())
@@ -547,7 +547,7 @@ std::string Simulation::checkpoint() const {
   put<std::uint64_t>(b, fmt::payload_size_at, b.size() - fmt::header_size);
   put<std::uint32_t>(b, fmt::payload_crc_at, fmt::crc32(b.data() + fmt::header_size, b.size() - fmt::header_size));
   put<std::uint32_t>(b, fmt::state_size_at, sizeof(State));
-  put<std::uint64_t>(b, fmt::state_layout_at, fmt::state_layout<State>());
+  put<std::uint64_t>(b, fmt::state_layout_at, thmc::state_layout_fingerprint<State>());
   put<std::uint64_t>(b, fmt::record_layout_at, record_layout());
   put<std::uint32_t>(b, fmt::library_version_at, library_version);
   put<std::uint32_t>(b, fmt::header_crc_at, fmt::crc32(b.data(), fmt::header_crc_at));

@@ -160,10 +160,10 @@ TEST(CheckpointFormat, StateLayoutComesFromTheDescriptors) {
   // records are sizeof, never a constant).
   using Full = thmc::ContactModel<double, thmc::feature::full>::State;  // the DEM's without environment updates
   using Grains = thmc::ContactModel<double, thmc::feature::particle_only>::State;
-  EXPECT_EQ(fmt::state_layout<dem::State>(), fmt::state_layout<dem::State>());
-  EXPECT_NE(fmt::state_layout<dem::State>(), fmt::state_layout<Full>());
-  EXPECT_NE(fmt::state_layout<dem::State>(), fmt::state_layout<Grains>());
-  EXPECT_NE(fmt::state_layout<Full>(), fmt::state_layout<Grains>());
+  EXPECT_EQ(thmc::state_layout_fingerprint<dem::State>(), thmc::state_layout_fingerprint<dem::State>());
+  EXPECT_NE(thmc::state_layout_fingerprint<dem::State>(), thmc::state_layout_fingerprint<Full>());
+  EXPECT_NE(thmc::state_layout_fingerprint<dem::State>(), thmc::state_layout_fingerprint<Grains>());
+  EXPECT_NE(thmc::state_layout_fingerprint<Full>(), thmc::state_layout_fingerprint<Grains>());
 }
 
 TEST_F(Checkpoints, HeaderRecordsTheFormatAndTheLayout) {
@@ -174,7 +174,7 @@ TEST_F(Checkpoints, HeaderRecordsTheFormatAndTheLayout) {
   EXPECT_EQ(field<std::uint64_t>(b, fmt::payload_size_at), b.size() - fmt::header_size);
   EXPECT_EQ(field<std::uint32_t>(b, fmt::payload_crc_at), fmt::crc32(b.data() + fmt::header_size, b.size() - fmt::header_size));
   EXPECT_EQ(field<std::uint32_t>(b, fmt::state_size_at), sizeof(dem::State));
-  EXPECT_EQ(field<std::uint64_t>(b, fmt::state_layout_at), fmt::state_layout<dem::State>());
+  EXPECT_EQ(field<std::uint64_t>(b, fmt::state_layout_at), thmc::state_layout_fingerprint<dem::State>());
   EXPECT_EQ(field<std::uint32_t>(b, fmt::header_crc_at), fmt::crc32(b.data(), fmt::header_crc_at));
   // Round trip: the same state, the same bytes.
   Simulation s(base());
@@ -304,7 +304,7 @@ TEST_F(Checkpoints, OtherVersionIsRefusedAndNamed) {
   using Other = thmc::ContactModel<double, thmc::feature::full>::State;  // one field fewer (no E_b)
   std::string other = b;
   patch<std::uint32_t>(other, fmt::state_size_at, sizeof(Other));
-  patch<std::uint64_t>(other, fmt::state_layout_at, fmt::state_layout<Other>());
+  patch<std::uint64_t>(other, fmt::state_layout_at, thmc::state_layout_fingerprint<Other>());
   reseal_header(other);
   const std::string m = refusal(sim, other, "other.bin");
   EXPECT_TRUE(contains(m, "checkpoint 'other.bin': contact state of " + std::to_string(sizeof(Other)) +
@@ -312,7 +312,7 @@ TEST_F(Checkpoints, OtherVersionIsRefusedAndNamed) {
       << m;
 
   std::string moved = b;
-  patch<std::uint64_t>(moved, fmt::state_layout_at, fmt::state_layout<Other>());
+  patch<std::uint64_t>(moved, fmt::state_layout_at, thmc::state_layout_fingerprint<Other>());
   reseal_header(moved);
   EXPECT_TRUE(contains(refusal(sim, moved, "moved.bin"), "contact-state layout"));
 
