@@ -657,8 +657,6 @@ constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR 
 constexpr int broken_counters = 8;  // double[8] in the settings record
 static_assert(thmc::BreakageCounts::modes == broken_counters, "pair thmc: the restart settings hold 8 counters");
 
-using Fnv1a = thmc::Fnv1a64;
-
 std::uint64_t state_layout() { return thmc::state_layout_fingerprint<PairThmc::State>(); }
 
 int feature_bits() {
@@ -680,7 +678,7 @@ std::string feature_text(int bits) {
 std::string version_text(int v) { return fmt::format("{}.{}.{}", v / 10000, v / 100 % 100, v % 100); }
 
 std::uint64_t coeff_names() {
-  Fnv1a h;
+  thmc::Fnv1a64 h;
   for (const Coeff &c : coeffs_table()) h.add(c.name.c_str());
   return h.value;
 }
