@@ -23,6 +23,14 @@ target_link_libraries(thmc_instruction_count PRIVATE thmc::thmc thmc_bench_optio
 
 add_executable(thmc_batch_instruction_count batch_instruction_count.cpp)
 target_link_libraries(thmc_batch_instruction_count PRIVATE thmc::thmc thmc_bench_options)
+# The same with the energy budget compiled in, in a binary of its own: sharing one would change
+# the inlining of the other variants' code (measured: +56 instructions per bonded block update).
+add_executable(thmc_batch_instruction_count_energy batch_instruction_count.cpp)
+target_compile_definitions(thmc_batch_instruction_count_energy PRIVATE THMC_BENCH_ENERGY_BUDGET=1)
+target_link_libraries(thmc_batch_instruction_count_energy PRIVATE thmc::thmc thmc_bench_options)
+add_executable(thmc_instruction_count_energy instruction_count.cpp)
+target_compile_definitions(thmc_instruction_count_energy PRIVATE THMC_BENCH_ENERGY_BUDGET=1)
+target_link_libraries(thmc_instruction_count_energy PRIVATE thmc::thmc thmc_bench_options)
 
 add_executable(thmc_float_accuracy float_accuracy.cpp)
 target_link_libraries(thmc_float_accuracy PRIVATE thmc::thmc thmc_bench_options)

@@ -4,6 +4,7 @@
 // path: scalar (ContactModel::update per contact), kernel (ContactBatch::update on SoA state and
 // kinematics blocks), aos (ContactBatch::update over the AoS arrays: load, step, store), or setup
 // (steps = 0). Subtract the setup count and divide by the updates printed.
+// thmc_batch_instruction_count_energy runs the same with the energy budget compiled in.
 #include <thmc/batch.hpp>
 #include <thmc/bond.hpp>
 
@@ -16,14 +17,27 @@ namespace {
 
 enum class Path { scalar, kernel, aos };
 
+#ifndef THMC_BENCH_ENERGY_BUDGET
+#define THMC_BENCH_ENERGY_BUDGET 0
+#endif
+// thmc_batch_instruction_count_energy: every variant with the energy budget (feature::energy_budget).
+constexpr unsigned kExtra = THMC_BENCH_ENERGY_BUDGET ? thmc::feature::energy_budget : 0u;
+// What a result contributes to the checksum: the force, and the energy when there is one (so
+// that its computation is not dropped as unused).
+template <class Forces>
+double consume(const Forces& f) {
+  if constexpr (THMC_BENCH_ENERGY_BUDGET) return f.force_i.x + f.energy.dissipated() + f.energy.stiffness_change;
+  return f.force_i.x;
+}
+
 template <unsigned F>
 double run(Path path, int contacts, int steps, double gap, thmc::BondStatus status) {
-  using B = thmc::batch::ContactBatch<double, F>;
+  using B = thmc::batch::ContactBatch<double, F | kExtra>;
   using M = typename B::Model;
   const auto n = static_cast<std::size_t>(contacts);
   std::vector<typename M::State> st(n);
   std::vector<thmc::PairKinematics<double>> k(n);
-  std::vector<thmc::ContactForces<double>> f(n);
+  std::vector<typename M::Forces> f(n);
   for (std::size_t c = 0; c < n; ++c) {
     k[c] = {{0, 0, 0}, {2e-4 + gap, 1e-9 * static_cast<double>(c), 0}, {1e-3, 0, 0}, {0, 1e-3, 0},
             {1, 2, 3},  {3, 2, 1}, 1e-4, 1e-4};
@@ -44,7 +58,7 @@ double run(Path path, int contacts, int steps, double gap, thmc::BondStatus stat
   double acc = 0;
   for (int s = 0; s < steps; ++s) {
     if (path == Path::scalar) {
-      for (std::size_t c = 0; c < n; ++c) acc += M::update(p, st[c], k[c], 1e-8, s).force_i.x;
+      for (std::size_t c = 0; c < n; ++c) acc += consume(M::update(p, st[c], k[c], 1e-8, s));
     } else if (path == Path::kernel) {
       for (std::size_t b = 0; b < blocks; ++b) {
         B::update(p, sb[b], kb[b], 1e-8, s, fb[b]);

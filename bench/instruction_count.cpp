@@ -2,6 +2,7 @@
 //   valgrind --tool=callgrind ./thmc_instruction_count <variant>
 // and divide the instruction count by the updates (printed). Timings on a shared machine are
 // noisy; instruction counts are not (same binary, same input, same count).
+// thmc_instruction_count_energy runs the same with the energy budget compiled in.
 #include <thmc/bond.hpp>
 
 #include <cstdio>
@@ -11,9 +12,22 @@
 
 namespace {
 
+#ifndef THMC_BENCH_ENERGY_BUDGET
+#define THMC_BENCH_ENERGY_BUDGET 0
+#endif
+// thmc_instruction_count_energy: every variant with the energy budget (feature::energy_budget).
+constexpr unsigned kExtra = THMC_BENCH_ENERGY_BUDGET ? thmc::feature::energy_budget : 0u;
+// What a result contributes to the checksum: the force, and the energy when there is one (so
+// that its computation is not dropped as unused).
+template <class Forces>
+double consume(const Forces& f) {
+  if constexpr (THMC_BENCH_ENERGY_BUDGET) return f.force_i.x + f.energy.dissipated() + f.energy.stiffness_change;
+  return f.force_i.x;
+}
+
 template <unsigned F>
 double run(int contacts, int steps, double gap, thmc::BondStatus status) {
-  using M = thmc::ContactModel<double, F>;
+  using M = thmc::ContactModel<double, F | kExtra>;
   std::vector<typename M::State> st(static_cast<std::size_t>(contacts));
   std::vector<thmc::PairKinematics<double>> k(static_cast<std::size_t>(contacts));
   for (int c = 0; c < contacts; ++c) {
@@ -26,7 +40,7 @@ double run(int contacts, int steps, double gap, thmc::BondStatus status) {
   const thmc::ContactParameters<double> p{};
   double acc = 0;
   for (int s = 0; s < steps; ++s)
-    for (int c = 0; c < contacts; ++c) acc += M::update(p, st[c], k[c], 1e-8, s).force_i.x;
+    for (int c = 0; c < contacts; ++c) acc += consume(M::update(p, st[c], k[c], 1e-8, s));
   return acc;
 }
 

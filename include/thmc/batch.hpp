@@ -44,6 +44,7 @@ struct LawBatch {
   using Model = Law;
   using Real = typename Law::real_type;
   using State = typename Law::State;
+  using Forces = typename Law::Forces;  ///< ContactForces<Real> (with the step's energy under the energy budget)
   using Parameters = typename Law::Parameters;
   static constexpr bool has_rolling = Law::has_rolling;
   static constexpr bool has_twisting = Law::has_twisting;
@@ -58,8 +59,8 @@ struct LawBatch {
   using StateBlock = typename Law::template StateOf<V>;
   /// The PairKinematics of W contacts.
   using KinematicsBlock = PairKinematics<V>;
-  /// The ContactForces of W contacts.
-  using ForcesBlock = ContactForces<V>;
+  /// The Forces of W contacts.
+  using ForcesBlock = typename Law::template ForcesOf<V>;
 
   // ---- AoS <-> SoA, walks over the field descriptions -----------------------------------------
   static void set_lane(StateBlock& b, std::size_t l, const State& s) noexcept { for_each_field_of(Put{l}, b, s); }
@@ -71,8 +72,8 @@ struct LawBatch {
     for_each_field_of(Get{l}, b, s);
     return s;
   }
-  static ContactForces<Real> get_lane(const ForcesBlock& b, std::size_t l) noexcept {
-    ContactForces<Real> f{};
+  static Forces get_lane(const ForcesBlock& b, std::size_t l) noexcept {
+    Forces f{};
     for_each_field_of(Get{l}, b, f);
     return f;
   }
@@ -93,14 +94,14 @@ struct LawBatch {
   static void store(const StateBlock& s, State* states, std::size_t count) noexcept {
     for (std::size_t l = 0; l < count; ++l) states[l] = get_lane(s, l);
   }
-  static void store(const ForcesBlock& f, ContactForces<Real>* forces, std::size_t count) noexcept {
+  static void store(const ForcesBlock& f, Forces* forces, std::size_t count) noexcept {
     for (std::size_t l = 0; l < count; ++l) forces[l] = get_lane(f, l);
   }
 
   /// Law::update for n contacts of an AoS array, in blocks of W and a masked remainder (with
   /// damping, `masses` holds each pair's masses).
   static void update(const Parameters& params, State* states, const PairKinematics<Real>* kinematics, std::size_t n,
-                     Real dt, std::int64_t step_index, ContactForces<Real>* forces,
+                     Real dt, std::int64_t step_index, Forces* forces,
                      const PairMass<Real>* masses = nullptr) noexcept {
     THMC_ASSERT(!has_damping || masses);
     StateBlock s;
@@ -319,7 +320,7 @@ class LawPairBatcher {
     count_ = 0;  // (the sink must not add(): the lanes it reads are this batch's)
     for (std::size_t l = 0; l < count; ++l) {
       const State state = Batch::get_lane(states_, l);
-      const ContactForces<Real> forces = Batch::get_lane(forces_, l);
+      const typename Batch::Forces forces = Batch::get_lane(forces_, l);
       sink(Contact{i_[l], j_[l], tag_[l]}, state, forces, ((broke >> l) & 1u) != 0);
     }
   }

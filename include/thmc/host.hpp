@@ -1,8 +1,8 @@
 // thmc: what every host of the contact law writes around it, written once (docs/physics.md
 // sections 1, 3, 5 and 11): the surface gap, bond formation, the "broke in this step" event with
 // its side and term, breakage counters by mode, the eq. 25 split of the contact stress into its
-// bond and grain parts, a frame for a sphere on a plane, and a checked step that validates
-// kinematics and state before calling the noexcept kernel.
+// bond and grain parts, the tally of the energy budget, a frame for a sphere on a plane, and a
+// checked step that validates kinematics and state before calling the noexcept kernel.
 #pragma once
 
 #include <cmath>
@@ -154,6 +154,30 @@ struct StressSums {
     s[3] += Real(0.5) * (f.x * d.y + f.y * d.x);
     s[4] += Real(0.5) * (f.x * d.z + f.z * d.x);
     s[5] += Real(0.5) * (f.y * d.z + f.z * d.y);
+  }
+};
+
+/// A run's energy budget (docs/physics.md section 16), in double whatever the law's Real: the
+/// law's increments (feature::energy_budget) summed over contacts and steps, and the change of
+/// stored energy by update_environment (stored_energy after less before). Its balance:
+///   boundary work = dKE + dU + dissipated() - stiffness_change - environment (+ the host's own losses).
+struct EnergyTally {
+  EnergyIncrements<double> law{};  ///< sums of the steps' increments (J)
+  double environment = 0;          ///< change of stored energy by environment updates, at constant force (J)
+
+  template <class Real>
+  void add(const EnergyIncrements<Real>& e) noexcept {
+    law += EnergyIncrements<double>{double(e.sliding),  double(e.rolling),  double(e.twisting),
+                                    double(e.damping),  double(e.breakage), double(e.stiffness_change)};
+  }
+  /// Dissipated and released by the law (J).
+  double dissipated() const noexcept { return law.dissipated(); }
+  /// Stored energy that came without work: stiffness changes in the steps and environment updates (J).
+  double unworked() const noexcept { return law.stiffness_change + environment; }
+  /// boundary_work - (kinetic_change + stored_change + dissipated() - unworked() + host_dissipated) (J).
+  double residual(double boundary_work, double kinetic_change, double stored_change,
+                  double host_dissipated = 0) const noexcept {
+    return boundary_work - (kinetic_change + stored_change + dissipated() - unworked() + host_dissipated);
   }
 };
 

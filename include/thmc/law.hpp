@@ -31,7 +31,7 @@
 namespace thmc {
 
 template <class Real, class Particle, class Bond = NoBond<Real>, class Damping = NoDamping<Real>,
-          class Timing = HalfStepVelocities>
+          class Timing = HalfStepVelocities, bool EnergyBudget = false>
 struct ContactLaw {
   static_assert(std::is_floating_point_v<Real>, "thmc::ContactModel: Real must be a floating-point type");
   static_assert(detail::check_parts<Particle, Bond, Damping>());
@@ -50,6 +50,8 @@ struct ContactLaw {
   static constexpr bool has_environment_updates = has_bond && Bond::has_environment_updates;
   static constexpr bool has_damping = Damping::is_damping;
   static constexpr bool half_step_velocities = Timing::half_step;
+  /// The step returns what it dissipated (Forces::energy; thmc/contact/energy.hpp).
+  static constexpr bool has_energy_budget = EnergyBudget;
 
   /// The state over lane type L (thmc/math/lane.hpp): the frame, then the parts' slices.
   /// StateOf<Real> is the per-contact State; StateOf<pack> the SoA block of thmc/batch.hpp.
@@ -74,8 +76,14 @@ struct ContactLaw {
   using State = StateOf<Real>;
   static_assert(std::is_trivially_copyable_v<State>, "thmc::ContactModel: State must stay a plain value");
 
+  /// What a step returns besides the state, over lanes L: forces and torques, and with the energy
+  /// budget the step's energy increments (`forces.energy`).
+  template <class L>
+  using ForcesOf = ContactForces<L, EnergyBudget>;
+  using Forces = ForcesOf<Real>;
+
   struct StepResult {
-    ContactForces<Real> forces;
+    Forces forces;
     State state;
   };
 
@@ -119,17 +127,15 @@ struct ContactLaw {
 
   /// The same step with the state updated in place (what a host with a flat state array calls):
   /// identical results to step(), without copying the unchanged parts of the state.
-  THMC_HD THMC_INLINE static ContactForces<Real> update(const Parameters& params, State& state,
-                                                        const PairKinematics<Real>& kin, Real dt,
-                                                        std::int64_t step_index) noexcept {
+  THMC_HD THMC_INLINE static Forces update(const Parameters& params, State& state, const PairKinematics<Real>& kin,
+                                           Real dt, std::int64_t step_index) noexcept {
     static_assert(!has_damping, "thmc::ContactLaw: a law with damping needs the masses: update(params, state, "
                                 "kinematics, PairMass{m_i, m_j}, dt, step_index)");
     return update(params, state, kin, PairMass<Real>{}, dt, step_index);
   }
-  THMC_HD THMC_INLINE static ContactForces<Real> update(const Parameters& params, State& state,
-                                                        const PairKinematics<Real>& kin, const PairMass<Real>& mass,
-                                                        Real dt, std::int64_t step_index) noexcept {
-    ContactForces<Real> out;
+  THMC_HD THMC_INLINE static Forces update(const Parameters& params, State& state, const PairKinematics<Real>& kin,
+                                           const PairMass<Real>& mass, Real dt, std::int64_t step_index) noexcept {
+    Forces out;
     advance<Real>(params, state, contact_frame(kin, state.normal), kin.radius_i, kin.radius_j, dt, step_index, state,
                   out, effective_mass(mass));
     return out;
@@ -153,6 +159,16 @@ struct ContactLaw {
     Particle::add_stiffness(params, s, radius_i, radius_j, gap, k);
     Bond::add_stiffness(params, s, k);
     return k;
+  }
+
+  /// The elastic energy stored in the contact's springs (J; thmc/contact/energy.hpp), from the
+  /// state after a step: the particle part's at the state's gap, the bond's while intact.
+  THMC_HD static StoredEnergy<Real> stored_energy(const Parameters& params, const State& s, Real radius_i,
+                                                  Real radius_j) noexcept {
+    StoredEnergy<Real> e;
+    Particle::add_stored_energy(params, s, radius_i, radius_j, s.gap, e);
+    Bond::add_stored_energy(params, s, e);
+    return e;
   }
 
   /// Creates the bond of this contact (at hydrate formation): intact, zero bond forces, at rest
@@ -196,7 +212,7 @@ struct ContactLaw {
   template <class L>
   THMC_HD THMC_INLINE static void advance(const Parameters& params, const StateOf<L>& old, const ContactFrame<L>& f,
                                           const L& radius_i, const L& radius_j, const L& dt, std::int64_t step_index,
-                                          StateOf<L>& s, ContactForces<L>& out, const L& effective_mass = L(0),
+                                          StateOf<L>& s, ForcesOf<L>& out, const L& effective_mass = L(0),
                                           lane::mask_t<L>* broke = nullptr) noexcept {
     const Vec3<L>& n = f.normal;
     const auto first = dot(old.normal, old.normal) == L(0);
@@ -207,7 +223,7 @@ struct ContactLaw {
     const HistoryRotation<L> rotation = history_rotation<L, Timing::half_step>(old_normal, f, dt);
     const ContactFrame<L> rates = mid_step_rates<Timing::half_step>(f, rotation, closing);
     const ContactStep<L> c{rates, rotation, radius_i, radius_j, dt, step_index, closing, effective_mass};
-    ContactSums<L> sums;
+    ContactSums<L, EnergyBudget> sums;
     const ParticleContact<L> contact = Particle::step(params, old, s, c, sums);
     Damping::step(params, old, s, c, contact, sums);
     Bond::step(params, old, s, c, sums);
@@ -219,6 +235,7 @@ struct ContactLaw {
     const Vec3<L> arm = cross(n, sums.shear_i);
     out.torque_i = arm * f.lever_i + sums.moment_i;
     out.torque_j = arm * f.lever_j - sums.moment_i;
+    if constexpr (EnergyBudget) out.energy = sums.energy;
   }
 
   /// Follows a change of T, P or w over lanes L (see update_environment): the block form.
@@ -239,6 +256,8 @@ inline constexpr unsigned environment_updates = 8u;  ///< bond properties may fo
 inline constexpr unsigned damping = 16u;             ///< viscous dashpots (contact/damping.hpp); off in `all`
 /// the host passes on-step velocities v_n (OnStepVelocities); without it, v_(n-1/2) (the default)
 inline constexpr unsigned on_step_velocities = 32u;
+/// the step returns the energy it dissipates (thmc/contact/energy.hpp); off in `all`
+inline constexpr unsigned energy_budget = 64u;
 inline constexpr unsigned particle_only = rolling | twisting;
 inline constexpr unsigned full = rolling | twisting | bond;
 inline constexpr unsigned all = full | environment_updates;
@@ -258,7 +277,8 @@ template <class Real, unsigned Features, class Particle>
 using law_for = ContactLaw<Real, Particle, typename bond_part_for<Real, Features>::type,
                            std::conditional_t<(Features & feature::damping) != 0, ViscousDamping<Real>, NoDamping<Real>>,
                            std::conditional_t<(Features & feature::on_step_velocities) != 0, OnStepVelocities,
-                                              HalfStepVelocities>>;
+                                              HalfStepVelocities>,
+                           (Features & feature::energy_budget) != 0>;
 }  // namespace detail
 
 /// Run-constant parameters of the Table 2 law (linear grains and the hydrate bond), validated once
@@ -274,7 +294,8 @@ template <class Real, unsigned Features = feature::full,
 struct ContactModel
     : detail::law_for<Real, Features,
                       ParticleTemplate<Real, (Features & feature::rolling) != 0, (Features & feature::twisting) != 0>> {
-  static_assert((Features & ~(feature::all | feature::damping | feature::on_step_velocities)) == 0,
+  static_assert((Features & ~(feature::all | feature::damping | feature::on_step_velocities |
+                              feature::energy_budget)) == 0,
                 "thmc::ContactModel: unknown feature bit");
   static_assert(!(Features & feature::environment_updates) || (Features & feature::bond),
                 "thmc::ContactModel: feature::environment_updates needs feature::bond");

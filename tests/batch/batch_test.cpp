@@ -88,12 +88,9 @@ Fields flatten(const State& s) {
   return out;
 }
 
-template <class Real>
-void add_forces(Fields& out, const thmc::ContactForces<Real>& f) {
-  add_field(out, "force_i", f.force_i);
-  add_field(out, "bond_force_i", f.bond_force_i);
-  add_field(out, "torque_i", f.torque_i);
-  add_field(out, "torque_j", f.torque_j);
+template <class Forces>
+void add_forces(Fields& out, const Forces& f) {  // the forces' fields (and the energy increments, with the budget)
+  thmc::for_each_field(f, [&](const thmc::FieldInfo& info, const auto& v) { add_field(out, info.name, v); });
 }
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -362,7 +359,7 @@ void run_equality(const char* label, std::size_t divisor) {
     params.damping.tangential_coefficient = Real(0.2);
   }
   std::vector<thmc::PairKinematics<Real>> kin(contacts);
-  std::vector<thmc::ContactForces<Real>> f_scalar(contacts), f_batch(contacts);
+  std::vector<typename Model::Forces> f_scalar(contacts), f_batch(contacts);
   Coverage cov;
   Comparison cmp;
   long long failures = 0;
@@ -451,7 +448,7 @@ void run_equality(const char* label, std::size_t divisor) {
                                                 index_j.data() + first, count, dt, step, fb);
       for (std::size_t l = 0; l < count; ++l) {
         const State st = Batch::get_lane(blocks[bl], l);
-        const thmc::ContactForces<Real> fl = Batch::get_lane(fb, l);
+        const typename Model::Forces fl = Batch::get_lane(fb, l);
         const bool broke_here = ((broke >> l) & 1u) != 0;
         bool broke_now = false;  // recorded in this step
         if constexpr (Model::has_bond)
@@ -548,6 +545,13 @@ THMC_BATCH_HM_CASE(HertzMindlinDoubleFullDamping, double, feature::full | featur
 THMC_BATCH_HM_CASE(HertzMindlinFloatAllDamping, float, feature::all | feature::damping, simd::native_abi<float>, 4)
 
 // The on-step law (hosts that pass v_n).
+// The energy budget: the increments are lanes of the forces block, bit for bit the scalar's.
+THMC_BATCH_CASE(DoubleAllEnergy, double, feature::all | feature::energy_budget, simd::native_abi<double>, 4)
+THMC_BATCH_CASE(DoubleFullDampingEnergyEightLanes, double, feature::full | feature::damping | feature::energy_budget,
+                Double8, 4)
+THMC_BATCH_HM_CASE(HertzMindlinDoubleFullDampingEnergy, double,
+                   feature::full | feature::damping | feature::energy_budget, simd::native_abi<double>, 4)
+THMC_BATCH_CASE(FloatFullEnergyOneLane, float, feature::full | feature::energy_budget, simd::scalar_abi, 4)
 THMC_BATCH_CASE(DoubleAllOnStep, double, feature::all | feature::on_step_velocities, simd::native_abi<double>, 4)
 THMC_BATCH_CASE(DoubleFullOnStepEightLanes, double, feature::full | feature::on_step_velocities, Double8, 4)
 THMC_BATCH_HM_CASE(HertzMindlinFloatFullOnStep, float, feature::full | feature::on_step_velocities,

@@ -111,9 +111,9 @@ struct HydrateBond {
 
   /// One step of the bond over lanes L: the springs of an intact bond, the failure criterion, and
   /// failure in this step (mode recorded lane by lane: a rare event).
-  template <class Params, class L>
+  template <class Params, class L, class Sums>
   THMC_HD THMC_INLINE static void step(const Params& params, const StateOf<L>& old, StateOf<L>& s,
-                                       const ContactStep<L>& c, ContactSums<L>& sums) noexcept {
+                                       const ContactStep<L>& c, Sums& sums) noexcept {
     using R = lane::scalar_t<L>;
     const auto intact = lane::equal<L>(old.bond_status, BondStatus::intact);
     if (lane::none(intact)) return;
@@ -152,6 +152,19 @@ struct HydrateBond {
       if constexpr (Twisting) sums.moment_i += f.normal * twisting;
       return;
     }
+    if constexpr (Sums::energy_budget) {  // a breaking spring releases (R F_old) . F_trial / (2 k) (section 16)
+      const Vec3<L> zero = lane::zero3<L>();
+      L released = detail::slip_dissipation(old.bond_normal_force, normal_force, L(0), b.normal_stiffness) +
+                   detail::slip_dissipation(rotate_history(c.rotation, old.bond_shear_force), shear, zero,
+                                            b.normal_stiffness * L(shear_factor));
+      if constexpr (Rolling)
+        released += detail::slip_dissipation(rotate_history(c.rotation, old.bond_rolling_moment), rolling, zero,
+                                             b.rolling_stiffness);
+      if constexpr (Twisting)
+        released += detail::slip_dissipation(old.bond_twisting_moment, twisting, L(0),
+                                             b.rolling_stiffness * L(twist_factor));
+      sums.energy.breakage += lane::select(intact && broken, released, L(0));
+    }
     sums = masked_step(old, s, f.normal, c.step_index, intact, broken, loads, shear, rolling, twisting, sums);
   }
 
@@ -159,12 +172,11 @@ struct HydrateBond {
   /// without an intact bond): holding lanes take the new values; breaking lanes drop the bond's
   /// part (no debris, no re-forming) and record how it failed; the others are unchanged.
   /// (Arguments by value: nothing of the inlined step has to live in memory for this path.)
-  template <class L, class M>
-  THMC_HD static ContactSums<L> masked_step(const StateOf<L>& old, StateOf<L>& s, const Vec3<L> normal,
-                                                         const std::int64_t step_index, const M intact, const M broken,
-                                                         const BondLoads<L> loads, const Vec3<L> shear,
-                                                         const Vec3<L> rolling, const L twisting,
-                                                         ContactSums<L> sums) noexcept {
+  template <class L, class M, class Sums>
+  THMC_HD static Sums masked_step(const StateOf<L>& old, StateOf<L>& s, const Vec3<L> normal,
+                                  const std::int64_t step_index, const M intact, const M broken,
+                                  const BondLoads<L> loads, const Vec3<L> shear, const Vec3<L> rolling,
+                                  const L twisting, Sums sums) noexcept {
     const L normal_force = loads.normal_force;
     using R = lane::scalar_t<L>;
     const BondResistances<L> rb{old.bond.tensile_resistance, old.bond.compressive_resistance, old.bond.bond_radius};
@@ -208,6 +220,20 @@ struct HydrateBond {
     k.shear += unchecked::bond_shear_stiffness(s.bond.normal_stiffness, nu);
     if constexpr (Rolling) k.rolling += s.bond.rolling_stiffness;
     if constexpr (Twisting) k.twisting += unchecked::bond_twisting_stiffness(s.bond.rolling_stiffness, nu);
+  }
+
+  /// The energy stored in an intact bond's springs (J): 1/2 F^2 / k for each (section 16).
+  template <class Params>
+  THMC_HD static void add_stored_energy(const Params& params, const State& s, StoredEnergy<Real>& e) noexcept {
+    if (s.bond_status != BondStatus::intact) return;
+    const Real nu = params.bond.poisson_ratio;
+    e.bond_normal += detail::spring_energy(s.bond_normal_force, s.bond.normal_stiffness);
+    e.bond_shear += detail::spring_energy(s.bond_shear_force,
+                                          unchecked::bond_shear_stiffness(s.bond.normal_stiffness, nu));
+    if constexpr (Rolling) e.bond_rolling += detail::spring_energy(s.bond_rolling_moment, s.bond.rolling_stiffness);
+    if constexpr (Twisting)
+      e.bond_twisting += detail::spring_energy(s.bond_twisting_moment,
+                                               unchecked::bond_twisting_stiffness(s.bond.rolling_stiffness, nu));
   }
 
   /// Creates the bond (at hydrate formation): intact, zero bond forces.

@@ -106,9 +106,9 @@ struct ViscousDamping {
   static constexpr bool is_damping = true;
 
   /// Adds the dashpot forces of the lanes that touch to the particle part's (sums).
-  template <class Params, class S, class L>
+  template <class Params, class S, class L, class Sums>
   THMC_HD THMC_INLINE static void step(const Params& params, const S&, S&, const ContactStep<L>& c,
-                                       const ParticleContact<L>& contact, ContactSums<L>& sums) noexcept {
+                                       const ParticleContact<L>& contact, Sums& sums) noexcept {
     if (lane::none(contact.touching)) return;
     const ContactFrame<L>& f = c.frame;
     const L cn = L(params.damping.normal_coefficient) * lane::sqrt(c.effective_mass * contact.normal_stiffness);
@@ -118,6 +118,11 @@ struct ViscousDamping {
     const Vec3<L> zero = lane::zero3<L>();
     sums.particle_force_i += lane::select(contact.touching, force, zero);
     sums.shear_i += lane::select(contact.touching, tangential, zero);
+    if constexpr (Sums::energy_budget)  // the dashpots' work over the step's rates (section 16)
+      sums.energy.damping += lane::select(contact.touching,
+                                          (cn * f.approach_rate * f.approach_rate +
+                                           ct * dot(f.tangential_velocity, f.tangential_velocity)) * c.dt,
+                                          L(0));
   }
 
   /// Damping ratio of the pair's modes, c / (2 sqrt(m* k)) (-): the largest of gamma_n, gamma_t over 2.

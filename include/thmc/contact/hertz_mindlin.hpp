@@ -101,18 +101,39 @@ struct HertzMindlinParticle {
   static constexpr bool has_twisting = Twisting;
 
   /// One step over lanes L; reports the lanes that touch and their tangent stiffnesses.
-  template <class Params, class L>
+  template <class Params, class L, class Sums>
   THMC_HD THMC_INLINE static ParticleContact<L> step(const Params& params, const StateOf<L>& old, StateOf<L>& s,
-                                                     const ContactStep<L>& c, ContactSums<L>& sums) noexcept {
+                                                     const ContactStep<L>& c, Sums& sums) noexcept {
     const auto touching = c.frame.gap < L(0);
+    // (The lanes apart take the root of a negative overlap: NaN, dropped by the parts' selects.)
+    const auto at_last_step = [&] {  // the stiffness at the last step's overlap (energy budget)
+      return hertz_mindlin_contact(params.particle, c.radius_i, c.radius_j, -(c.frame.gap + c.closing)).stiffness;
+    };
     if (lane::none(touching)) {
+      if constexpr (Sums::energy_budget)
+        if (lane::any(c.frame.gap + c.closing < L(0))) detail::part_sliders_energy(old, c, at_last_step(), sums);
       detail::reset_particle_sliders(s);
       return {touching, L(0), L(0)};
     }
-    // (The lanes apart take the root of a negative overlap: NaN, dropped by the parts' selects.)
     const HertzMindlinContact<L> h = hertz_mindlin_contact(params.particle, c.radius_i, c.radius_j, -c.frame.gap);
-    detail::step_particle_sliders(params.particle, old, s, c, h.normal_force, h.stiffness, touching, sums);
+    if constexpr (Sums::energy_budget) {
+      const ParticleStiffness<L> before = at_last_step();
+      detail::step_particle_sliders(params.particle, old, s, c, h.normal_force, h.stiffness, touching, sums, &before);
+    } else {
+      detail::step_particle_sliders(params.particle, old, s, c, h.normal_force, h.stiffness, touching, sums);
+    }
     return {touching, h.stiffness.normal, h.stiffness.shear};
+  }
+
+  /// The energy stored in a state at gap g (m): 2/5 F_n delta while g < 0 (the Hertz potential),
+  /// and the sliders' at the tangent stiffnesses of delta.
+  template <class Params>
+  THMC_HD static void add_stored_energy(const Params& params, const State& s, Real radius_i, Real radius_j, Real gap,
+                                        StoredEnergy<Real>& e) noexcept {
+    if (!(gap < Real(0))) return;
+    const HertzMindlinContact<Real> h = hertz_mindlin_contact(params.particle, radius_i, radius_j, -gap);
+    e.particle_normal += Real(0.4) * h.normal_force * -gap;
+    detail::add_slider_energy(s, h.stiffness, e);
   }
 
   /// gamma_n of the damping part (thmc/contact/damping.hpp) for restitution e in [0.01, 1]: Tsuji's dashpot.

@@ -24,6 +24,7 @@
 #include <type_traits>
 
 #include "thmc/config.hpp"
+#include "thmc/contact/energy.hpp"
 #include "thmc/contact/kinematics.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/describe.hpp"
@@ -34,8 +35,8 @@
 namespace thmc {
 
 /// Forces and torques of one contact (Real; or of W contacts, one per lane of a SIMD pack). The
-/// force on j is -force_i.
-template <class Real>
+/// force on j is -force_i. With the energy budget (Energy), also the step's energy increments.
+template <class Real, bool Energy = false>
 struct ContactForces {
   Vec3<Real> force_i;       ///< total force on i (N)
   Vec3<Real> bond_force_i;  ///< bond part of force_i (N), for the bond/grain stress split (eq. 25)
@@ -48,6 +49,17 @@ struct ContactForces {
     visit(FieldInfo{"bond_force_i", "N", Mirror::negate, "bond part of force_i"}, f.bond_force_i...);
     visit(FieldInfo{"torque_i", "N m", Mirror::keep, "total torque on i"}, f.torque_i...);
     visit(FieldInfo{"torque_j", "N m", Mirror::keep, "total torque on j"}, f.torque_j...);
+  }
+};
+/// The forces of a law with the energy budget: the same, and what the step dissipated.
+template <class Real>
+struct ContactForces<Real, true> : ContactForces<Real, false> {
+  EnergyIncrements<Real> energy;  ///< dissipated and released in this step (J; thmc/contact/energy.hpp)
+
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... f) {
+    ContactForces<Real, false>::visit_fields(visit, f...);
+    EnergyIncrements<Real>::visit_fields(visit, f.energy...);
   }
 };
 
@@ -79,14 +91,21 @@ struct PairMass {
   THMC_HD Real effective() const noexcept { return Real(1) / (Real(1) / mass_i + Real(1) / mass_j); }
 };
 
-/// Running sums of the parts' contributions, in the order the parts add them.
-template <class L>
+/// Running sums of the parts' contributions, in the order the parts add them; with Energy, the
+/// step's energy increments too (a part adds to them under `if constexpr (Sums::energy_budget)`).
+template <class L, bool Energy = false>
 struct ContactSums {
+  static constexpr bool energy_budget = false;
   Vec3<L> particle_force_i = lane::zero3<L>();  ///< the particle part's force on i (N)
   Vec3<L> bond_force_i = lane::zero3<L>();      ///< the bond part's force on i (N)
   Vec3<L> shear_i = lane::zero3<L>();   ///< shear forces on i acting at the contact point (N): they turn both spheres
   Vec3<L> moment_i = lane::zero3<L>();  ///< rolling and twisting moments on i (N m); j receives their opposites
   lane::mask_t<L> broke = lane::mask_t<L>(false);  ///< the lanes whose bond broke in this step
+};
+template <class L>
+struct ContactSums<L, true> : ContactSums<L, false> {
+  static constexpr bool energy_budget = true;
+  EnergyIncrements<L> energy{};
 };
 
 /// Parameters of a part that has none.
@@ -182,9 +201,9 @@ struct NoDamping {
   using StateOf = detail::EmptySlice<2>;
   using State = StateOf<Real>;
   static constexpr bool is_damping = false;
-  template <class Params, class S, class L>
+  template <class Params, class S, class L, class Sums>
   THMC_HD static void step(const Params&, const S&, S&, const ContactStep<L>&, const ParticleContact<L>&,
-                           ContactSums<L>&) noexcept {}
+                           Sums&) noexcept {}
   template <class Params>
   static Real damping_ratio(const Params&) noexcept { return Real(0); }
 };
@@ -202,8 +221,10 @@ struct NoBond {
   static constexpr bool has_environment_updates = false;
   static constexpr bool has_rolling = false;
   static constexpr bool has_twisting = false;
-  template <class Params, class S, class L>
-  THMC_HD static void step(const Params&, const S&, S&, const ContactStep<L>&, ContactSums<L>&) noexcept {}
+  template <class Params, class S, class L, class Sums>
+  THMC_HD static void step(const Params&, const S&, S&, const ContactStep<L>&, Sums&) noexcept {}
+  template <class Params>
+  THMC_HD static void add_stored_energy(const Params&, const State&, StoredEnergy<Real>&) noexcept {}
   template <class Params>
   THMC_HD static void add_stiffness(const Params&, const State&, ContactStiffness<Real>&) noexcept {}
   THMC_HD static bool intact(const State&) noexcept { return false; }

@@ -153,22 +153,64 @@ struct ParticleSlice : ParticleRolling<L, Rolling>, ParticleTwisting<L, Twisting
   }
 };
 
+/// In a lane that parts: the stored energy 1/2 |R F_old|^2 / k_old less the trapezoid work
+/// R F_old . du / 2 of the step (du the increment of the spring's displacement; section 16).
+template <class L, class X>
+THMC_HD THMC_INLINE L parting_dissipation(const X& old_rotated, const L& k_old, const X& du) noexcept {
+  return spring_energy(old_rotated, k_old) - inner(old_rotated, du) * L(lane::scalar_t<L>(0.5));
+}
+/// What a slider dissipates in a step (section 16): in the lanes that touch, the slip
+/// (R F_old + F) . (F_trial - F) / (2 k), 0 unless at the cap (a block with no lane at its cap
+/// skips the division); in the lanes that part, parting_dissipation. With a stiffness that follows
+/// the overlap (k_old given, the last step's), the change of 1/2 |R F_old|^2 / k from k_old to k
+/// goes to `stiffness_change`. X: Vec3 or L.
+template <class L, class X, class M>
+THMC_HD THMC_INLINE L slider_dissipation(const X& old_rotated, const X& trial, const X& now, const L& k,
+                                         const L* k_old, const M& touching, bool all_touching, const X& du,
+                                         L& stiffness_change) noexcept {
+  L d(0);
+  const auto slipping = touching && differs(trial, now);
+  if (lane::any(slipping)) d = lane::select(slipping, slip_dissipation(old_rotated, trial, now, k), L(0));
+  if (k_old)
+    stiffness_change +=
+        lane::select(touching, spring_energy(old_rotated, k) - spring_energy(old_rotated, *k_old), L(0));
+  if (!all_touching) d = lane::select(touching, d, parting_dissipation(old_rotated, k_old ? *k_old : k, du));
+  return d;
+}
+
+/// The sliders' energy in the lanes that part while the others are apart too (the particle part's
+/// early return; see slider_dissipation).
+template <class L, bool Rolling, bool Twisting, class Sums>
+THMC_HD THMC_INLINE void part_sliders_energy(const ParticleSlice<L, Rolling, Twisting>& old, const ContactStep<L>& c,
+                                             const ParticleStiffness<L>& k_old, Sums& sums) noexcept {
+  const ContactFrame<L>& f = c.frame;
+  sums.energy.sliding += parting_dissipation(rotate_history(c.rotation, old.particle_shear_force), k_old.shear,
+                                             f.tangential_velocity * c.dt);
+  if constexpr (Rolling)
+    sums.energy.rolling += parting_dissipation(rotate_history(c.rotation, old.particle_rolling_moment),
+                                               k_old.rolling, f.rolling_rate * c.dt);
+  if constexpr (Twisting)
+    sums.energy.twisting += parting_dissipation(old.particle_twisting_moment, k_old.twisting, f.twisting_rate * c.dt);
+}
+
 /// One step of the sliders shared by the particle parts (Table 2, top): incremental shear,
 /// rolling and twisting springs with stiffnesses k, capped by friction, rolling and twisting
 /// limits at normal force `normal_force`, in the lanes that touch (the others are reset). Some
 /// lane touches (for one lane: it does). Reads every field of old before writing it in s.
-template <class Params, class L, bool Rolling, bool Twisting, class M>
+/// With the energy budget, k_old is the stiffness at the last step's overlap, for a grain law
+/// whose stiffnesses follow the overlap (nullptr: the same as k; section 16).
+template <class Params, class L, bool Rolling, bool Twisting, class M, class Sums>
 THMC_HD THMC_INLINE void step_particle_sliders(const Params& p, const ParticleSlice<L, Rolling, Twisting>& old,
                                           ParticleSlice<L, Rolling, Twisting>& s, const ContactStep<L>& c,
                                           const L& normal_force, const ParticleStiffness<L>& k, const M& touching,
-                                          ContactSums<L>& sums) noexcept {
+                                          Sums& sums, const ParticleStiffness<L>* k_old = nullptr) noexcept {
   const ContactFrame<L>& f = c.frame;
   // A block touching in every lane (the common case) takes no selects.
   const bool all_touching = lane::width<L> == 1 || lane::all(touching);
   const Vec3<L> zero = lane::zero3<L>();
-  const Vec3<L> shear = cap_magnitude(rotate_history(c.rotation, old.particle_shear_force) -
-                                          f.tangential_velocity * (k.shear * c.dt),
-                                      sliding_limit(p, normal_force), touching);
+  const Vec3<L> old_shear = rotate_history(c.rotation, old.particle_shear_force);
+  const Vec3<L> trial_shear = old_shear - f.tangential_velocity * (k.shear * c.dt);
+  const Vec3<L> shear = cap_magnitude(trial_shear, sliding_limit(p, normal_force), touching);
   if (all_touching) {
     s.particle_shear_force = shear;
     sums.shear_i = shear;
@@ -178,25 +220,47 @@ THMC_HD THMC_INLINE void step_particle_sliders(const Params& p, const ParticleSl
     sums.shear_i = s.particle_shear_force;
     sums.particle_force_i = lane::select(touching, f.normal * (-normal_force) + shear, zero);
   }
+  if constexpr (Sums::energy_budget)
+    sums.energy.sliding += slider_dissipation(old_shear, trial_shear, shear, k.shear, k_old ? &k_old->shear : nullptr,
+                                              touching, all_touching, f.tangential_velocity * c.dt,
+                                              sums.energy.stiffness_change);
   if constexpr (Rolling) {
-    const Vec3<L> m = cap_magnitude(
-        rotate_history(c.rotation, old.particle_rolling_moment) - f.rolling_rate * (k.rolling * c.dt),
-        rolling_limit(p, normal_force, k.contact_radius), touching);
+    const Vec3<L> old_rolling = rotate_history(c.rotation, old.particle_rolling_moment);
+    const Vec3<L> trial = old_rolling - f.rolling_rate * (k.rolling * c.dt);
+    const Vec3<L> m = cap_magnitude(trial, rolling_limit(p, normal_force, k.contact_radius), touching);
     if (all_touching)
       s.particle_rolling_moment = m;
     else
       s.particle_rolling_moment = lane::select(touching, m, zero);
     sums.moment_i += s.particle_rolling_moment;
+    if constexpr (Sums::energy_budget)
+      sums.energy.rolling += slider_dissipation(old_rolling, trial, m, k.rolling, k_old ? &k_old->rolling : nullptr,
+                                                touching, all_touching, f.rolling_rate * c.dt,
+                                                sums.energy.stiffness_change);
   }
   if constexpr (Twisting) {
-    const L t = cap_magnitude(old.particle_twisting_moment - k.twisting * f.twisting_rate * c.dt,
-                              twisting_limit(p, normal_force, k.contact_radius));
+    const L old_twisting = old.particle_twisting_moment;  // (old may be s: read before s is written)
+    const L trial = old_twisting - k.twisting * f.twisting_rate * c.dt;
+    const L t = cap_magnitude(trial, twisting_limit(p, normal_force, k.contact_radius));
     if (all_touching)
       s.particle_twisting_moment = t;
     else
       s.particle_twisting_moment = lane::select(touching, t, L(0));
     sums.moment_i += f.normal * s.particle_twisting_moment;
+    if constexpr (Sums::energy_budget)
+      sums.energy.twisting += slider_dissipation(old_twisting, trial, t, k.twisting,
+                                                 k_old ? &k_old->twisting : nullptr, touching, all_touching,
+                                                 f.twisting_rate * c.dt, sums.energy.stiffness_change);
   }
+}
+
+/// The energy stored in the sliders of a state (J), with stiffnesses k.
+template <bool Rolling, bool Twisting, class Real>
+THMC_HD inline void add_slider_energy(const ParticleSlice<Real, Rolling, Twisting>& s,
+                                      const ParticleStiffness<Real>& k, StoredEnergy<Real>& e) noexcept {
+  e.particle_shear += spring_energy(s.particle_shear_force, k.shear);
+  if constexpr (Rolling) e.particle_rolling += spring_energy(s.particle_rolling_moment, k.rolling);
+  if constexpr (Twisting) e.particle_twisting += spring_energy(s.particle_twisting_moment, k.twisting);
 }
 
 /// Adds the particle part's stiffnesses p (those compiled in) to the contact's k.
@@ -230,17 +294,30 @@ struct LinearParticle {
   static constexpr bool has_twisting = Twisting;
 
   /// One step over lanes L; reports the lanes that touch and their stiffnesses.
-  template <class Params, class L>
+  template <class Params, class L, class Sums>
   THMC_HD THMC_INLINE static ParticleContact<L> step(const Params& params, const StateOf<L>& old, StateOf<L>& s,
-                                                     const ContactStep<L>& c, ContactSums<L>& sums) noexcept {
+                                                     const ContactStep<L>& c, Sums& sums) noexcept {
     const auto touching = c.frame.gap < L(0);
     if (lane::none(touching)) {
+      if constexpr (Sums::energy_budget)
+        if (lane::any(c.frame.gap + c.closing < L(0)))  // parting: the sliders' energy is lost
+          detail::part_sliders_energy(old, c, particle_stiffness(params.particle, c.radius_i, c.radius_j), sums);
       detail::reset_particle_sliders(s);
       return {touching, L(0), L(0)};
     }
     const ParticleStiffness<L> k = particle_stiffness(params.particle, c.radius_i, c.radius_j);
     detail::step_particle_sliders(params.particle, old, s, c, k.normal * (-c.frame.gap), k, touching, sums);
     return {touching, k.normal, k.shear};
+  }
+
+  /// The energy stored in a state at gap g (m): 1/2 K_np g^2 while g < 0, and the sliders'.
+  template <class Params>
+  THMC_HD static void add_stored_energy(const Params& params, const State& s, Real radius_i, Real radius_j, Real gap,
+                                        StoredEnergy<Real>& e) noexcept {
+    if (!(gap < Real(0))) return;
+    const ParticleStiffness<Real> k = particle_stiffness(params.particle, radius_i, radius_j);
+    e.particle_normal += Real(0.5) * k.normal * gap * gap;
+    detail::add_slider_energy(s, k, e);
   }
 
   /// gamma_n of the damping part (thmc/contact/damping.hpp) for restitution e in (0, 1]: a constant dashpot.
