@@ -55,7 +55,7 @@ inline void store(const pack<Real, Abi>& v, Real* p) noexcept {
 }
 /// m ? a : b, lane by lane.
 template <class Real, class Abi>
-inline pack<Real, Abi> select(const mask<Real, Abi>& m, const pack<Real, Abi>& a, const pack<Real, Abi>& b) noexcept {
+THMC_INLINE pack<Real, Abi> select(const mask<Real, Abi>& m, const pack<Real, Abi>& a, const pack<Real, Abi>& b) noexcept {
   pack<Real, Abi> r = b;
   stdx::where(m, r) = a;
   return r;

@@ -66,11 +66,11 @@ inline constexpr std::size_t width = LaneTraits<L>::width;
 
 /// m ? a : b, lane by lane.
 template <class L, class M>
-THMC_HD inline L select(const M& m, const L& a, const L& b) noexcept {
+THMC_HD THMC_INLINE L select(const M& m, const L& a, const L& b) noexcept {
   return LaneTraits<L>::select(m, a, b);
 }
 template <class L, class M>
-THMC_HD inline Vec3<L> select(const M& m, const Vec3<L>& a, const Vec3<L>& b) noexcept {
+THMC_HD THMC_INLINE Vec3<L> select(const M& m, const Vec3<L>& a, const Vec3<L>& b) noexcept {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 /// True if m holds in some lane / in every lane / in none.

@@ -26,11 +26,11 @@ template <class Real> THMC_HD constexpr Vec3<Real> operator*(Vec3<Real> a, Real 
 template <class Real> THMC_HD constexpr Vec3<Real> operator*(Real s, Vec3<Real> a) noexcept { return a *= s; }
 
 template <class Real>
-THMC_HD constexpr Real dot(const Vec3<Real>& a, const Vec3<Real>& b) noexcept {
+THMC_HD THMC_INLINE constexpr Real dot(const Vec3<Real>& a, const Vec3<Real>& b) noexcept {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 template <class Real>
-THMC_HD constexpr Vec3<Real> cross(const Vec3<Real>& a, const Vec3<Real>& b) noexcept {
+THMC_HD THMC_INLINE constexpr Vec3<Real> cross(const Vec3<Real>& a, const Vec3<Real>& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class Real>
