@@ -26,14 +26,14 @@ TEST(Compositions, NamesAreUniqueAndEachIsFoundByName) {
     static_assert(std::is_trivially_copyable_v<typename C::template law<double>::State>);
   });
   EXPECT_EQ(count, int(std::tuple_size_v<thmc::compositions::List>));
-  EXPECT_EQ(thmc::composition_names(), "particle_only, full, all, hertz_mindlin, damped");
+  EXPECT_EQ(thmc::composition_names(), "particle_only, full, all, all_energy, hertz_mindlin, damped");
   // The hosts' choices are in the list.
   static_assert(std::is_same_v<thmc::compositions::All::law<double>, thmc::ContactModel<double, thmc::feature::all>>);
 }
 
 TEST(Compositions, AnUnknownNameIsRefusedWithTheList) {
   thmc_test::expect_invalid([] { thmc::with_composition("ful", [](auto) {}); }, "composition",
-                            "unknown composition 'ful' (one of particle_only, full, all, hertz_mindlin, damped)");
+                            "unknown composition 'ful' (one of particle_only, full, all, all_energy, hertz_mindlin, damped)");
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ namespace named = thmc::compositions;
 using ParticleOnly = named::ParticleOnly::law<double>;
 using Full = named::Full::law<double>;
 using All = named::All::law<double>;
+using AllEnergy = named::AllEnergy::law<double>;
 using HertzBond = named::HertzMindlin::law<double>;
 using Damped = named::Damped::law<double>;
 using Plain = thmc::ContactModel<double, 0>;
@@ -74,6 +75,10 @@ std::vector<std::string> expected_fields<Full>() {
 template <>
 std::vector<std::string> expected_fields<All>() {
   return concat(expected_fields<Full>(), {"bond_youngs_modulus"});
+}
+template <>
+std::vector<std::string> expected_fields<AllEnergy>() {
+  return expected_fields<All>();  // the energy budget stores nothing
 }
 template <>
 std::vector<std::string> expected_fields<FullFloat>() {

@@ -33,6 +33,12 @@ struct All {
   template <class Real>
   using law = ContactModel<Real, feature::all>;
 };
+struct AllEnergy {
+  static constexpr const char* name = "all_energy";
+  static constexpr const char* doc = "all, with the energy budget: each step also returns what it dissipated";
+  template <class Real>
+  using law = ContactModel<Real, feature::all | feature::energy_budget>;
+};
 struct HertzMindlin {
   static constexpr const char* name = "hertz_mindlin";
   static constexpr const char* doc = "Hertz-Mindlin grains and the hydrate bond, rolling and twisting";
@@ -47,7 +53,7 @@ struct Damped {
 };
 
 /// Every named composition, in the order hosts list them.
-using List = std::tuple<ParticleOnly, Full, All, HertzMindlin, Damped>;
+using List = std::tuple<ParticleOnly, Full, All, AllEnergy, HertzMindlin, Damped>;
 
 }  // namespace compositions
 

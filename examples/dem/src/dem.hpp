@@ -59,9 +59,10 @@ class checkpoint_error : public config_error {
 };
 
 using Vec = thmc::Vec3<double>;
-/// The composition the DEM runs, by its name in the library's list (thmc/compositions.hpp): "all",
-/// the paper's law with environment updates (test = env moves T, P, w under the bonds).
-using Composition = thmc::compositions::All;
+/// The composition the DEM runs, by its name in the library's list (thmc/compositions.hpp):
+/// "all_energy", the paper's law with environment updates (test = env moves T, P, w under the
+/// bonds) and the energy budget (the energy columns of the time series).
+using Composition = thmc::compositions::AllEnergy;
 using Model = Composition::law<double>;
 using State = Model::State;
 #if THMC_DEM_BATCH
@@ -142,6 +143,24 @@ struct Row {
   double stable_fraction;                  ///< initial bonds whose site has L > 0 (-)
   double breakage_stability;               ///< broken with no strength left (L = 0) / initial bonds (-)
   double equilibrated;                     ///< 1: an environment increment reached equilibrium here, -1: gave up
+  // energy budget since the first row (J; docs/physics.md section 16): boundary work = change of
+  // kinetic + stored energy + dissipated - unworked, to energy_residual
+  double boundary_work;                    ///< work of the walls on the spheres
+  double kinetic_energy, stored_energy;    ///< changes since the first row
+  double dissipated_sliding, dissipated_rolling, dissipated_twisting;  ///< the contacts' sliders
+  double released_breakage;                ///< by bonds that broke
+  double dissipated_local_damping;         ///< by the integrator's local damping
+  double environment_energy;               ///< stored energy changed by environment updates (unworked)
+  double energy_residual;                  ///< boundary work less all the terms
+};
+
+/// The energy budget's running sums, from the first row on; plain numbers, checkpointed as bytes.
+struct EnergyBudget {
+  std::uint64_t started;         ///< 1 once the origin is set (at the first row)
+  double kinetic0, stored0;      ///< kinetic and stored energy at the origin (J)
+  double boundary_work;          ///< work of the walls on the spheres since (J)
+  double local_damping;          ///< dissipated by local damping since (J)
+  thmc::EnergyTally tally;       ///< the contacts' increments and the environment term since
 };
 
 /// Where an environment path (test = env) stands; plain numbers, checkpointed as bytes.
@@ -249,6 +268,9 @@ class Simulation {
   void next_stage();
   void set_ramp(double from, double to);
   void record_row();
+  void fill_energy(Row& r);  // the energy columns; sets the origin at the first row
+  double kinetic_energy() const;
+  double stored_energy() const;
   double unbalanced_ratio() const;
   double box_volume() const;
   double progress() const;
@@ -277,7 +299,7 @@ class Simulation {
   Config cfg_;
   thmc::ContactParameters<double> params_{};
   // particles
-  std::vector<Vec> x_, v_, w_, f_, t_, x_ref_;
+  std::vector<Vec> x_, v_, w_, f_, t_, x_ref_, fw_;  // fw_: the walls' part of f_
   std::vector<double> r_, inv_m_, inv_i_, m_, i_, wall_k_;
   std::vector<double> stress_share_;  // per-particle mean stress of the last measured step (Pa)
   std::vector<std::uint32_t> contact_count_, bond_count_;
@@ -299,6 +321,7 @@ class Simulation {
   Measure measure_{};
   std::vector<Row> rows_;
   EnvironmentState env_{};
+  EnergyBudget energy_{};
   // bookkeeping outside the physics (the timers are checkpointed for the summary only)
   std::vector<std::uint32_t> cell_start_, cell_items_, buffer_;
   std::vector<Contact> scratch_;
@@ -326,10 +349,10 @@ void analyse_run(const std::string& dir);
 void write_atomically(const std::string& path, const std::string& data);
 std::string read_file(const std::string& path);
 
-/// The checkpoint file (format version 4), all integers in the writing machine's byte order:
+/// The checkpoint file (format version 5), all integers in the writing machine's byte order:
 ///
 ///   offset size  field
-///        0    8  magic "THMCDEM4" (the last character is the format version)
+///        0    8  magic "THMCDEM5" (the last character is the format version)
 ///        8    4  header size (64)
 ///       12    4  byte-order mark 0x01020304
 ///       16    8  payload size (bytes after the header)
@@ -343,7 +366,7 @@ std::string read_file(const std::string& path);
 ///       64       payload: scene text (u64 length + `key = value` lines), state (state_bytes()),
 ///                timers (wall and CPU seconds, for summary.json)
 namespace checkpoint_format {
-inline constexpr int version = 4;
+inline constexpr int version = 5;
 inline constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', char('0' + version)};
 inline constexpr std::size_t header_size = 64;
 inline constexpr std::uint32_t byte_order_mark = 0x01020304u;

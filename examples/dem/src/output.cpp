@@ -30,7 +30,9 @@ const char* const columns =
     "step,time,stage,e,p,q,sx,sy,sz,eps_a,eps_v,breakage,breakage_tension,breakage_compression,breakage_compressed,"
     "zm,zm_bonded,"
     "contacts,intact_bonds,p_bond,q_bond,p_grain,q_grain,sb_xx,sb_yy,sb_zz,sg_xx,sg_yy,sg_zz,unbalanced,dt,"
-    "env_time,temperature,pore_pressure,salinity,stable_fraction,breakage_stability,equilibrated";
+    "env_time,temperature,pore_pressure,salinity,stable_fraction,breakage_stability,equilibrated,"
+    "boundary_work,kinetic_energy,stored_energy,dissipated_sliding,dissipated_rolling,dissipated_twisting,"
+    "released_breakage,dissipated_local_damping,environment_energy,energy_residual";
 constexpr std::size_t row_fields = sizeof(Row) / sizeof(double);
 static_assert(sizeof(Row) == row_fields * sizeof(double), "Row must be doubles only");
 
@@ -266,6 +268,14 @@ void Simulation::write_summary() const {
   j["loading_particle_steps_per_s"] = digits8(rate);
   j["loading_particle_steps_per_cpu_s"] = digits8(cpu_rate);
   j["neighbour_rebuilds"] = rebuilds_;
+  // The energy budget over the run (J; docs/physics.md section 16), its residual also relative
+  // to the boundary work.
+  j["energy_boundary_work_J"] = digits8(last.boundary_work);
+  j["energy_dissipated_J"] = digits8(last.dissipated_sliding + last.dissipated_rolling + last.dissipated_twisting +
+                                     last.released_breakage + last.dissipated_local_damping);
+  j["energy_residual_J"] = digits8(last.energy_residual);
+  j["energy_residual_relative"] =
+      digits8(last.boundary_work != 0 ? last.energy_residual / std::fabs(last.boundary_work) : 0.0);
   for (const auto& [key, value] : env_summary()) j[key] = digits8(value);  // test = env
   write_atomically(cfg_.out + "/summary.json", j.dump(2) + "\n");
 }

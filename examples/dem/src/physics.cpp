@@ -108,6 +108,7 @@ void Simulation::set_particles(const std::vector<Vec>& x, const std::vector<doub
   v_.assign(n, Vec{});
   w_.assign(n, Vec{});
   f_.assign(n, Vec{});
+  fw_.assign(n, Vec{});
   t_.assign(n, Vec{});
   stress_share_.assign(n, 0.0);
   contacts_.clear();
@@ -229,6 +230,7 @@ template <bool Measured>
 void Simulation::forces_impl() {
   const std::size_t n = r_.size();
   std::fill(f_.begin(), f_.end(), Vec{});
+  std::fill(fw_.begin(), fw_.end(), Vec{});
   std::fill(t_.begin(), t_.end(), Vec{});
   Measure m{};
   if constexpr (Measured) {
@@ -238,7 +240,7 @@ void Simulation::forces_impl() {
   }
   // A contact's new state and forces into the sums. The contact still holds its state before the
   // step (bond_event compares the two).
-  const auto finish = [&](Contact& c, const State& next, const thmc::ContactForces<double>& fc) {
+  const auto finish = [&](Contact& c, const State& next, const Model::Forces& fc) {
     const Vec d = x_[c.j] - x_[c.i];
     const double rs = r_[c.i] + r_[c.j];
     const bool touching = thmc::dot(d, d) < rs * rs;
@@ -257,6 +259,7 @@ void Simulation::forces_impl() {
       if (no_strength) ++env_.broken_stability;
       else breakage_.add(event);
     }
+    energy_.tally.add(fc.energy);
     f_[c.i] += fc.force_i;
     f_[c.j] -= fc.force_i;
     t_[c.i] += fc.torque_i;
@@ -297,7 +300,7 @@ void Simulation::forces_impl() {
 #if THMC_DEM_BATCH
   else {  // the same contacts in the same order, W at a time (bit for bit the scalar results)
     Batcher batcher(Batcher::Batch::Spheres{x_.data(), v_.data(), w_.data(), r_.data()}, dt_, step_);
-    const auto sink = [&](const Batcher::Contact& b, const State& next, const thmc::ContactForces<double>& fc, bool) {
+    const auto sink = [&](const Batcher::Contact& b, const State& next, const Model::Forces& fc, bool) {
       finish(contacts_[b.tag], next, fc);
     };
     for (std::size_t n = 0; n < contacts_.size(); ++n) {
@@ -317,6 +320,7 @@ void Simulation::forces_impl() {
       if (lo < 0) {
         const double f = -wall_k_[k] * lo;
         comp(f_[k], a) += f;
+        comp(fw_[k], a) += f;
         ax.force_lo += f;
         ax.stiffness_lo += wall_k_[k];
         if constexpr (Measured) stress_share_[k] += f * r_[k];
@@ -324,6 +328,7 @@ void Simulation::forces_impl() {
       if (hi < 0) {
         const double f = -wall_k_[k] * hi;
         comp(f_[k], a) -= f;
+        comp(fw_[k], a) -= f;
         ax.force_hi += f;
         ax.stiffness_hi += wall_k_[k];
         if constexpr (Measured) stress_share_[k] += f * r_[k];
@@ -344,14 +349,24 @@ void Simulation::forces_impl() {
 void Simulation::integrate() {
   const double alpha = cfg_.damping, dt = dt_;
   double disp2 = max_disp2_;
+  // The energy budget (section 16 of docs/physics.md): the walls' work on the spheres and what the
+  // local damping takes, both over the step's centred displacement (v_(n-1/2) + v_(n+1/2)) dt / 2.
+  double wall_work = 0, damping_loss = 0;
   for (std::size_t k = 0; k < r_.size(); ++k) {
-    v_[k] += damped(f_[k], v_[k], alpha) * (dt * inv_m_[k]);
-    w_[k] += damped(t_[k], w_[k], alpha) * (dt * inv_i_[k]);
+    const Vec fd = damped(f_[k], v_[k], alpha), td = damped(t_[k], w_[k], alpha);
+    const Vec v_old = v_[k], w_old = w_[k];
+    v_[k] += fd * (dt * inv_m_[k]);
+    w_[k] += td * (dt * inv_i_[k]);
+    const Vec v_mid = (v_old + v_[k]) * (0.5 * dt), w_mid = (w_old + w_[k]) * (0.5 * dt);
+    wall_work += thmc::dot(fw_[k], v_mid);
+    damping_loss += thmc::dot(f_[k] - fd, v_mid) + thmc::dot(t_[k] - td, w_mid);
     x_[k] += v_[k] * dt;
     const Vec u = x_[k] - x_ref_[k];
     disp2 = std::max(disp2, thmc::dot(u, u));
   }
   max_disp2_ = disp2;
+  energy_.boundary_work += wall_work;
+  energy_.local_damping += damping_loss;
 }
 
 double Simulation::wall_stress(int a) const {

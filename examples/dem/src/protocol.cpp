@@ -160,6 +160,7 @@ std::uint64_t record_layout() {
   THMC_DEM_RECORD(Measure);
   THMC_DEM_RECORD(Row);
   THMC_DEM_RECORD(EnvironmentState);
+  THMC_DEM_RECORD(EnergyBudget);
 #if THMC_DEM_DISSOCIATION
   record("dissociation: per-bond properties kept outside the field", 1, 1);
 #endif
@@ -480,7 +481,39 @@ void Simulation::record_row() {
   r.q_grain = von_mises(g[0], g[1], g[2], g[3], g[4], g[5]) / vol;
   r.unbalanced = unbalanced_ratio();
   r.dt = dt_;
+  fill_energy(r);
   rows_.push_back(r);
+}
+
+double Simulation::kinetic_energy() const {  // of the half-step velocities the integrator holds
+  double e = 0;
+  for (std::size_t k = 0; k < r_.size(); ++k) e += m_[k] * thmc::dot(v_[k], v_[k]) + i_[k] * thmc::dot(w_[k], w_[k]);
+  return 0.5 * e;
+}
+
+double Simulation::stored_energy() const {
+  double e = 0;
+  for (const Contact& c : contacts_) e += Model::stored_energy(params_, c.state, r_[c.i], r_[c.j]).total();
+  return e;
+}
+
+// The energy columns (docs/physics.md section 16): sums since the first row, whose kinetic and
+// stored energy are the origin (what came before, the sample's preparation, is not in them).
+void Simulation::fill_energy(Row& r) {
+  EnergyBudget& b = energy_;
+  const double kinetic = kinetic_energy(), stored = stored_energy();
+  if (!b.started) b = EnergyBudget{true, kinetic, stored, 0, 0, thmc::EnergyTally{}};
+  const thmc::EnergyIncrements<double>& law = b.tally.law;
+  r.boundary_work = b.boundary_work;
+  r.kinetic_energy = kinetic - b.kinetic0;
+  r.stored_energy = stored - b.stored0;
+  r.dissipated_sliding = law.sliding;
+  r.dissipated_rolling = law.rolling;
+  r.dissipated_twisting = law.twisting;
+  r.released_breakage = law.breakage;
+  r.dissipated_local_damping = b.local_damping;
+  r.environment_energy = b.tally.environment;
+  r.energy_residual = b.tally.residual(b.boundary_work, r.kinetic_energy, r.stored_energy, b.local_damping);
 }
 
 Row Simulation::current_row() const { return rows_.empty() ? Row{} : rows_.back(); }
@@ -515,7 +548,7 @@ void Simulation::serialise_state(Archive& a) {
   a(step_), a(rebuilds_), a(breakage_);
   a(time_), a(dt_), a(max_disp2_), a(lambda_), a(saturation_), a(hydrate_);
   a(ramp_from_), a(ramp_to_), a(ramp_start_), a(ref_height_), a(ref_volume_);
-  a(stage_start_time_), a(stage_start_step_), a(measure_), a(rows_), a(env_);
+  a(stage_start_time_), a(stage_start_step_), a(measure_), a(rows_), a(env_), a(energy_), a(fw_);
 #if THMC_DEM_DISSOCIATION
   a(env_kept_);
 #endif
@@ -588,7 +621,7 @@ void Simulation::check_records(const std::string& source) const {
     return std::string(text);
   };
   const std::size_t n = r_.size();
-  const std::vector<Vec>* per_particle[] = {&x_, &v_, &w_, &f_, &t_, &x_ref_};
+  const std::vector<Vec>* per_particle[] = {&x_, &v_, &w_, &f_, &t_, &x_ref_, &fw_};
   for (const std::vector<Vec>* a : per_particle)
     if (a->size() != n) refuse(std::to_string(a->size()) + " vectors for " + std::to_string(n) + " particles");
   if (stress_share_.size() != n && !stress_share_.empty())

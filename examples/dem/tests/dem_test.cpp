@@ -402,6 +402,43 @@ TEST_F(Sample, MoreSaltBreaksMoreBondsAtTheSameStress) {
         << "p' = " << p;
 }
 
+// The energy budget of a whole test (docs/physics.md section 16): the walls' work on the spheres
+// is the change of kinetic and stored energy plus what the contacts' sliders, breaking bonds and
+// the local damping dissipated, to a residual below 0.5 % of it (measured: 6.8e-5 over the IC at
+// 10 wt%, 2.7e-4 over the CTC).
+void expect_energy_closes(const Simulation& s, double bound) {
+  const dem::Row& r = s.rows().back();
+  const double dissipated = r.dissipated_sliding + r.dissipated_rolling + r.dissipated_twisting +
+                            r.released_breakage + r.dissipated_local_damping;
+  std::printf("boundary work %.6e J: kinetic %.3e stored %.3e sliding %.3e rolling %.3e twisting %.3e breakage %.3e "
+              "local damping %.3e environment %.3e; residual %.3e (%.2e)\n",
+              r.boundary_work, r.kinetic_energy, r.stored_energy, r.dissipated_sliding, r.dissipated_rolling,
+              r.dissipated_twisting, r.released_breakage, r.dissipated_local_damping, r.environment_energy,
+              r.energy_residual, r.energy_residual / r.boundary_work);
+  EXPECT_GT(r.boundary_work, 0.0);
+  EXPECT_GT(dissipated, 0.0);
+  EXPECT_LT(std::fabs(r.energy_residual), bound * r.boundary_work);
+}
+
+TEST_F(Sample, EnergyBalanceClosesOverAnIsotropicCompression) {
+  const Simulation& s = ic(10, true, 8e6);
+  ASSERT_EQ(s.stage(), dem::Stage::done);
+  expect_energy_closes(s, 0.005);
+  EXPECT_GT(s.rows().back().released_breakage, 0.0);
+}
+
+TEST_F(Sample, EnergyBalanceClosesOverATriaxialCompression) {
+  Config c = base();
+  c.test = "ctc";
+  c.confining_stress = 1e6;
+  c.final_strain = 0.05;
+  c.axial_strain_rate = 300;
+  Simulation s(c);
+  s.advance(c.max_steps);
+  ASSERT_EQ(s.stage(), dem::Stage::done);
+  expect_energy_closes(s, 0.005);
+}
+
 void expect_same(const Simulation& a, const Simulation& b) {
   ASSERT_EQ(a.step_index(), b.step_index());
   ASSERT_EQ(a.size(), b.size());

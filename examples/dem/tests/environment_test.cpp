@@ -468,6 +468,12 @@ TEST_F(EnvironmentSample, DepressurisationUnderTotalStressOnBothKernelsAndThroug
   EXPECT_NEAR(end.sx / 9e6, 1.0, c.env_stress_tolerance);
   EXPECT_EQ(end.pore_pressure, 3e6);
   EXPECT_GT(end.breakage_tension + end.breakage_compression, 0.2);
+  // The energy budget closes with the environment's own term, the stored energy the updates of E_b
+  // changed at constant force (docs/physics.md section 16).
+  std::printf("depressurisation: boundary work %.4e J, environment %.4e J, breakage %.4e J, residual %.3e J\n",
+              end.boundary_work, end.environment_energy, end.released_breakage, end.energy_residual);
+  EXPECT_NE(end.environment_energy, 0.0);
+  EXPECT_LT(std::fabs(end.energy_residual), 0.005 * std::fabs(end.boundary_work));
 #if !THMC_DEM_DISSOCIATION
   // Every bond broken by the end: by the envelope, or by L = 0 (P_eq = 4.67 MPa) if it outlived
   // the loading. How many do is chaotic: 0 to 0.5 % of them in runs that differ by 1e-9 to 1e-7 of

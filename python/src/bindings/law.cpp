@@ -248,10 +248,11 @@ struct Model {
 };
 
 /// The compositions Python binds: those of the library's list whose parameters are
-/// thmc.ContactParameters (linear grains) and that need no masses (no damping part).
+/// thmc.ContactParameters (linear grains), that need no masses (no damping part) and return no
+/// energy increments (the step's results here are the forces and the state).
 template <class C>
 constexpr bool bound = std::is_convertible_v<Params, typename C::template law<double>::Parameters> &&
-                       !C::template law<double>::has_damping;
+                       !C::template law<double>::has_damping && !C::template law<double>::has_energy_budget;
 using Compositions = thmc::compositions::List;
 constexpr std::size_t kCompositions = std::tuple_size_v<Compositions>;
 
