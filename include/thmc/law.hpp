@@ -30,6 +30,25 @@
 
 namespace thmc {
 
+namespace detail {
+/// The state of a law composed of these parts over lane type L: the frame, then the parts' slices.
+template <class L, class Particle, class Bond, class Damping>
+struct LawState : FrameState<L>,
+                  Particle::template StateOf<L>,
+                  Bond::template StateOf<L>,
+                  Damping::template StateOf<L> {
+  /// Every field: the normal, then the particle part's, the bond part's, the damping part's.
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... s) {
+    visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step"}, s.normal...);
+    visit(FieldInfo{"gap", "m", Mirror::keep, "surface gap at the last step"}, s.gap...);
+    Particle::template StateOf<L>::visit_fields(visit, s...);
+    Bond::template StateOf<L>::visit_fields(visit, s...);
+    Damping::template StateOf<L>::visit_fields(visit, s...);
+  }
+};
+}  // namespace detail
+
 template <class Real, class Particle, class Bond = NoBond<Real>, class Damping = NoDamping<Real>,
           class Timing = HalfStepVelocities, bool EnergyBudget = false>
 struct ContactLaw {
@@ -54,22 +73,11 @@ struct ContactLaw {
   static constexpr bool has_energy_budget = EnergyBudget;
 
   /// The state over lane type L (thmc/math/lane.hpp): the frame, then the parts' slices.
-  /// StateOf<Real> is the per-contact State; StateOf<pack> the SoA block of thmc/batch.hpp.
+  /// StateOf<Real> is the per-contact State; StateOf<pack> the SoA block of thmc/batch.hpp. It
+  /// depends on the parts alone: laws that differ only in velocity timing or energy budget share
+  /// it, so a host may switch those between runs on the same stored states.
   template <class L>
-  struct StateOf : detail::FrameState<L>,
-                   Particle::template StateOf<L>,
-                   Bond::template StateOf<L>,
-                   Damping::template StateOf<L> {
-    /// Every field: the normal, then the particle part's, the bond part's, the damping part's.
-    template <class V, class... S>
-    static void visit_fields(V& visit, S&... s) {
-      visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step"}, s.normal...);
-      visit(FieldInfo{"gap", "m", Mirror::keep, "surface gap at the last step"}, s.gap...);
-      Particle::template StateOf<L>::visit_fields(visit, s...);
-      Bond::template StateOf<L>::visit_fields(visit, s...);
-      Damping::template StateOf<L>::visit_fields(visit, s...);
-    }
-  };
+  using StateOf = detail::LawState<L, Particle, Bond, Damping>;
   /// Per-contact state: the parts' slices and the last normal. Value-initialise (`State s{}`)
   /// for a new, unbonded contact. Trivially copyable: a host keeps it in a flat array and
   /// writes it to restart files as bytes.

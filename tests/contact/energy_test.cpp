@@ -307,7 +307,9 @@ TEST(EnergyBudget, DampedImpactLosesWhatRestitutionSays) {
 // The budget switched off changes nothing of the step; on, it adds nothing to the state.
 TEST(EnergyBudget, OffIsTheSameLawAndStateSize) {
   static_assert(std::is_same_v<LinearOff::Forces, thmc::ContactForces<double>>);
-  static_assert(sizeof(Linear::State) == sizeof(LinearOff::State));
+  static_assert(std::is_same_v<Linear::State, LinearOff::State>);  // a host may switch it on for a run
+  static_assert(std::is_same_v<thmc::ContactModel<double, thmc::feature::full | thmc::feature::on_step_velocities>::State,
+                               LinearOff::State>);
   static_assert(sizeof(LinearOff::Forces) == 4 * sizeof(V));
   Host<Linear> on;
   Host<LinearOff> off;
