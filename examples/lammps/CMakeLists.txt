@@ -102,8 +102,10 @@ if(THMC_SANITIZE)  # the thmc option: AddressSanitizer + UBSan on the adapter (n
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_library(thmc_lammps_styles OBJECT src/pair_thmc.cpp src/fix_thmc_form.cpp src/compute_thmc_stress_atom.cpp
-                                      src/thmc_register.cpp)
+# The styles' sources, for the linked-in form and the plugin alike.
+set(THMC_LAMMPS_STYLE_SOURCES src/pair_thmc.cpp src/fix_thmc_form.cpp src/compute_thmc_stress_atom.cpp
+                              src/compute_thmc_energy_atom.cpp)
+add_library(thmc_lammps_styles OBJECT ${THMC_LAMMPS_STYLE_SOURCES} src/thmc_register.cpp)
 target_compile_definitions(thmc_lammps_styles PUBLIC THMC_LAMMPS_VERSION_NUMBER=${THMC_LAMMPS_VERSION_NUMBER})
 set_target_properties(thmc_lammps_styles PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(thmc_lammps_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -122,8 +124,7 @@ target_compile_options(thmc_lmp PRIVATE ${_thmc_lammps_warnings})
 # ---- the plugin form (LAMMPS built with PLUGIN): thmc.so for `plugin load` -------------------------
 if(THMC_LAMMPS_PLUGIN)
   if(_thmc_lmp_has_plugin AND EXISTS "${THMC_LAMMPS_SOURCE_DIR}/lammpsplugin.h")
-    add_library(thmc_plugin MODULE src/thmc_plugin.cpp src/pair_thmc.cpp src/fix_thmc_form.cpp
-                                   src/compute_thmc_stress_atom.cpp)
+    add_library(thmc_plugin MODULE src/thmc_plugin.cpp ${THMC_LAMMPS_STYLE_SOURCES})
     set_target_properties(thmc_plugin PROPERTIES PREFIX "" OUTPUT_NAME thmc)
     target_include_directories(thmc_plugin PRIVATE src)
     target_include_directories(thmc_plugin SYSTEM PRIVATE ${THMC_LAMMPS_SOURCE_DIR} ${_lammps_inc})

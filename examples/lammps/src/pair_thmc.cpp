@@ -117,6 +117,7 @@ PairThmc::~PairThmc() {
     memory->destroy(cutsq);
   }
   memory->destroy(split_vatom);
+  memory->destroy(energy_atom);
 }
 
 void PairThmc::allocate() {
@@ -166,50 +167,21 @@ void PairThmc::compute(int eflag, int vflag) {
       for (int k = 0; k < split_columns; k++) split_vatom[i][k] = 0.0;
   }
 
-  int *type = atom->type;
-  const int inum = list->inum;
-  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firstvalue = fix_history->firstvalue;
+  if (energy_on) {  // per-atom energy of this step (compute thmc/energy/atom)
+    if (atom->nmax > energy_atom_rows) {
+      memory->destroy(energy_atom);
+      energy_atom_rows = atom->nmax;
+      memory->create(energy_atom, energy_atom_rows, energy_columns, "pair:thmc_energy_atom");
+    }
+    const int nall = atom->nlocal + atom->nghost;
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < energy_columns; k++) energy_atom[i][k] = 0.0;
+  }
 
   // The contact loop: gather a listed pair, step it with the library's kernel, scatter the result.
   StepSums sums;
-  if (!batch_kernel) {
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        ContactInput c;
-        if (!gather_contact(i, j, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj], commit, c)) continue;
-        const Model::StepResult r = Model::step(pair_coeffs(type[i], type[j]).contact, c.old, c.kin, step_dt, step);
-        scatter_contact(c, r.state, r.forces, commit, sums);
-      }
-    }
-  } else {
-    // The same pairs in the same order, W at a time: pending[k] is the k-th queued pair of the batch.
-    ContactInput pending[Batcher::width];
-    const thmc::ContactParameters<double> *queued_params = nullptr;
-    Batcher batcher({atom->x[0], atom->v[0], atom->omega[0], atom->radius}, step_dt, step);
-    const auto sink = [&](const Batcher::Contact &b, const State &next, const thmc::ContactForces<double> &forces,
-                          bool) { scatter_contact(pending[b.tag], next, forces, commit, sums); };
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const thmc::ContactParameters<double> &params = pair_coeffs(type[i], type[j]).contact;
-        if (batcher.pending() > 0 && &params != queued_params) batcher.flush(sink);  // one type pair per batch
-        queued_params = &params;
-        const std::size_t k = batcher.pending();
-        if (!gather_contact(i, j, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj], commit, pending[k])) continue;
-        batcher.add(params, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), pending[k].old, k, sink);
-      }
-    }
-    batcher.flush(sink);
-  }
+  if (energy_on) step_contacts<EnergyModel>(commit, step_dt, step, sums);
+  else step_contacts<Model>(commit, step_dt, step, sums);
 
   double *extra = sums.extra;
   for (int k = 0; k < 6; ++k) {
@@ -229,7 +201,60 @@ void PairThmc::compute(int eflag, int vflag) {
     extra[broken_by_mode + k] = base_share * base_broken[k] + delta_broken[k];
     extra[broken_bonds] += extra[broken_by_mode + k];
   }
+  for (int k = 0; k < energy_terms; ++k) extra[dissipated_energy + k] = base_share * base_energy[k] + delta_energy[k];
   for (int k = 0; k < extra_count; ++k) pvector[k] = extra[k];
+}
+
+template <class M>
+void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, StepSums &sums) {
+  int *type = atom->type;
+  const int inum = list->inum;
+  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstvalue = fix_history->firstvalue;
+  const auto energy_of = [](const typename M::Forces &f) -> const thmc::EnergyIncrements<double> * {
+    if constexpr (M::has_energy_budget) return &f.energy;
+    (void)f;
+    return nullptr;
+  };
+  if (!batch_kernel) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        ContactInput c;
+        if (!gather_contact(i, j, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj], commit, c)) continue;
+        const typename M::StepResult r = M::step(pair_coeffs(type[i], type[j]).contact, c.old, c.kin, step_dt, step);
+        scatter_contact(c, r.state, r.forces, commit, sums, energy_of(r.forces));
+      }
+    }
+    return;
+  }
+  // The same pairs in the same order, W at a time: pending[k] is the k-th queued pair of the batch.
+  using Pairs = BatcherOf<M>;
+  ContactInput pending[Pairs::width];
+  const thmc::ContactParameters<double> *queued_params = nullptr;
+  Pairs batcher({atom->x[0], atom->v[0], atom->omega[0], atom->radius}, step_dt, step);
+  const auto sink = [&](const typename Pairs::Contact &b, const State &next, const typename M::Forces &forces, bool) {
+    scatter_contact(pending[b.tag], next, forces, commit, sums, energy_of(forces));
+  };
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const thmc::ContactParameters<double> &params = pair_coeffs(type[i], type[j]).contact;
+      if (batcher.pending() > 0 && &params != queued_params) batcher.flush(sink);  // one type pair per batch
+      queued_params = &params;
+      const std::size_t k = batcher.pending();
+      if (!gather_contact(i, j, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj], commit, pending[k])) continue;
+      batcher.add(params, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), pending[k].old, k, sink);
+    }
+  }
+  batcher.flush(sink);
 }
 
 bool PairThmc::gather_contact(int i, int j, double *slot, int *touch, bool commit, ContactInput &c) {
@@ -274,12 +299,30 @@ bool PairThmc::gather_contact(int i, int j, double *slot, int *touch, bool commi
 }
 
 void PairThmc::scatter_contact(const ContactInput &c, const State &next, const thmc::ContactForces<double> &forces,
-                               bool commit, StepSums &sums) {
+                               bool commit, StepSums &sums, const thmc::EnergyIncrements<double> *energy) {
   const int i = c.i, j = c.j;
   if (commit) {
     std::memcpy(c.slot, &next, sizeof(State));
     *c.touch = 1;
     sums.broken.add(thmc::bond_event<Model>(c.old, next));
+  }
+  // energy yes: the contact's stored energy (the pair's energy for thermo pe / compute pe/atom,
+  // pvector), its dissipation in this step (cumulative in pvector, per atom for a thermal model).
+  double stored = 0.0;
+  if (energy) {
+    stored = Model::stored_energy(pair_coeffs(atom->type[i], atom->type[j]).contact, next, c.kin.radius_i,
+                                  c.kin.radius_j)
+                 .total();
+    const double term[energy_terms] = {energy->sliding,  energy->rolling,  energy->twisting,
+                                       energy->damping,  energy->breakage, energy->stiffness_change};
+    sums.extra[stored_energy] += stored;
+    energy_atom[i][0] += 0.5 * stored;
+    energy_atom[j][0] += 0.5 * stored;
+    for (int k = 0; k < energy_terms; ++k) {
+      if (commit) delta_energy[k] += term[k];
+      energy_atom[i][1 + k] += 0.5 * term[k];
+      energy_atom[j][1 + k] += 0.5 * term[k];
+    }
   }
   double **f = atom->f, **torque = atom->torque;
   const thmc::Vec3<double> &F = forces.force_i;
@@ -287,7 +330,7 @@ void PairThmc::scatter_contact(const ContactInput &c, const State &next, const t
   f[j][0] -= F.x; f[j][1] -= F.y; f[j][2] -= F.z;
   torque[i][0] += forces.torque_i.x; torque[i][1] += forces.torque_i.y; torque[i][2] += forces.torque_i.z;
   torque[j][0] += forces.torque_j.x; torque[j][1] += forces.torque_j.y; torque[j][2] += forces.torque_j.z;
-  if (evflag) ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, 0.0, 0.0, F.x, F.y, F.z, -c.dx, -c.dy, -c.dz);
+  if (evflag) ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, stored, 0.0, F.x, F.y, F.z, -c.dx, -c.dy, -c.dz);
   if (vflag_atom) {
     // The pair virial of ev_tally_xyz, split into the bond force and the rest (the grain part),
     // half to each atom: (x_i - x_j)_a F_b for ab = xx yy zz xy xz yz.
@@ -321,6 +364,13 @@ void PairThmc::fold_counters() {
   for (int k = 0; k < modes; ++k) {
     base_broken[k] += sum[k];
     delta_broken[k] = 0.0;
+  }
+  if (!energy_on) return;
+  double energy_sum[energy_terms];
+  MPI_Allreduce(delta_energy, energy_sum, energy_terms, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < energy_terms; ++k) {
+    base_energy[k] += energy_sum[k];
+    delta_energy[k] = 0.0;
   }
 }
 
@@ -523,6 +573,12 @@ void PairThmc::settings(int narg, char **arg) {
         error->all(FLERR, std::string("pair_style thmc: normalisation ") + arg[iarg + 1] + ": expected " +
                               thmc::enum_names<thmc::Normalisation>());
       iarg += 2;
+    } else if (strcmp(arg[iarg], "energy") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "pair_style thmc: energy needs yes or no");
+      if (strcmp(arg[iarg + 1], "yes") == 0) energy_on = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0) energy_on = false;
+      else error->all(FLERR, std::string("pair_style thmc: energy ") + arg[iarg + 1] + ": expected yes or no");
+      iarg += 2;
     } else {
       error->all(FLERR, std::string("pair_style thmc: unknown keyword ") + arg[iarg]);
     }
@@ -632,7 +688,8 @@ void PairThmc::reset_dt() { dt = update->dt; }
 
 // The per-contact states live in fix neigh/history (its memory_usage); here the per-atom split.
 double PairThmc::memory_usage() {
-  return Pair::memory_usage() + static_cast<double>(split_vatom_rows) * split_columns * sizeof(double);
+  return Pair::memory_usage() + static_cast<double>(split_vatom_rows) * split_columns * sizeof(double) +
+         static_cast<double>(energy_atom_rows) * energy_columns * sizeof(double);
 }
 
 // ---- restart: settings, coefficients and the broken-bond counters ---------------------------------
@@ -644,15 +701,18 @@ double PairThmc::memory_usage() {
 //   int feature bits (thmc::feature), int doubles of State per contact, uint64 State layout
 //   (thmc::state_layout_fingerprint, the library's, as the reference DEM's checkpoints), int
 //   pair_coeff parameters per type pair, uint64 FNV-1a 64 of their names.
-// The settings follow (record format 3): int environment/atom, the three environment texts (int
+// The settings follow (record format 4): int environment/atom, the three environment texts (int
 // length, chars), int update N, int normalisation (0 published, 1 exact, 2 geometric), double[8]
-// broken-bond counters. Formats 1 and 2 (before the library's fingerprint and the bond part's own
+// broken-bond counters, int energy (0 no, 1 yes), double[6] cumulative dissipation (the
+// EnergyIncrements terms). Format 3 (before the energy budget) is read with energy no and zero
+// dissipation; formats 1 and 2 (before the library's fingerprint and the bond part's own
 // parameters) are refused with their format and thmc version named.
 
 namespace {
 
 constexpr char layout_tag[8] = {'T', 'H', 'M', 'C', 'P', 'A', 'I', 'R'};
-constexpr int layout_format = 3;
+constexpr int layout_format = 4;
+constexpr int oldest_readable_format = 3;  // read without the energy fields
 constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR * 100 + THMC_VERSION_PATCH;
 constexpr int broken_counters = 8;  // double[8] in the settings record
 static_assert(thmc::BreakageCounts::modes == broken_counters, "pair thmc: the restart settings hold 8 counters");
@@ -715,6 +775,9 @@ void PairThmc::write_restart_settings(FILE *fp) {
   const int reading = normalisation_index(normalisation);
   fwrite(&reading, sizeof(int), 1, fp);
   fwrite(base_broken, sizeof(double), broken_counters, fp);
+  const int energy = energy_on ? 1 : 0;
+  fwrite(&energy, sizeof(int), 1, fp);
+  fwrite(base_energy, sizeof(double), energy_terms, fp);
 }
 
 // Refuses (on every rank) a layout record that this build cannot continue, naming what differs.
@@ -723,13 +786,13 @@ static void check_layout(Error *error, const LayoutRecord &r, const std::string 
   if (std::memcmp(r.tag, layout_tag, sizeof layout_tag) != 0)
     error->all(FLERR, where + "no pair thmc layout record (written by an older pair thmc, or damaged): it cannot "
                               "be continued by this build");
-  if (r.format < layout_format)
+  if (r.format < oldest_readable_format)
     error->all(FLERR, where + fmt::format("settings of format {}, written by thmc {} before the contact-state "
                                           "fingerprint of the library and the bond part's own parameters (format "
                                           "{}): this build cannot continue it; finish that run with the build "
                                           "that wrote it, or start again from a data file",
-                                          r.format, version_text(r.version), layout_format));
-  if (r.format != layout_format)
+                                          r.format, version_text(r.version), oldest_readable_format));
+  if (r.format > layout_format)
     error->all(FLERR, where + fmt::format("layout record of format {}, this build reads {}", r.format, layout_format));
   const std::string writer = fmt::format("thmc {}, features {}, {} doubles of contact state", version_text(r.version),
                                          feature_text(r.features), r.state_doubles);
@@ -756,6 +819,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
   char text[3][256] = {};
   int bad_length = 0;
   int reading = 0;
+  int energy = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, record.tag, 1, sizeof record.tag, fp, nullptr, error);
     if (std::memcmp(record.tag, layout_tag, sizeof layout_tag) == 0) {
@@ -785,6 +849,13 @@ void PairThmc::read_restart_settings(FILE *fp) {
       utils::sfread(FLERR, &update_every, sizeof(int), 1, fp, nullptr, error);
       utils::sfread(FLERR, &reading, sizeof(int), 1, fp, nullptr, error);
       utils::sfread(FLERR, base_broken, sizeof(double), broken_counters, fp, nullptr, error);
+      if (record.format >= 4) {
+        utils::sfread(FLERR, &energy, sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, base_energy, sizeof(double), energy_terms, fp, nullptr, error);
+      } else {
+        energy = 0;
+        for (double &d : base_energy) d = 0.0;
+      }
     }
   }
   MPI_Bcast(&bad_length, 1, MPI_INT, 0, world);
@@ -797,6 +868,11 @@ void PairThmc::read_restart_settings(FILE *fp) {
   MPI_Bcast(&update_every, 1, MPI_INT, 0, world);
   MPI_Bcast(&reading, 1, MPI_INT, 0, world);
   MPI_Bcast(base_broken, broken_counters, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&energy, 1, MPI_INT, 0, world);
+  MPI_Bcast(base_energy, energy_terms, MPI_DOUBLE, 0, world);
+  if (energy != 0 && energy != 1)
+    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: energy {} (0 no, 1 yes)", restart_file, energy));
+  energy_on = energy != 0;
   if (reading < 0 || reading > 2)
     error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: normalisation {} (0 published, 1 exact, "
                                   "2 geometric)",
@@ -805,6 +881,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
   environment_per_atom = per_atom != 0;
   for (int k = 0; k < 3; ++k) environment_text[k].assign(text[k], static_cast<size_t>(length[k]));
   for (double &d : delta_broken) d = 0.0;
+  for (double &d : delta_energy) d = 0.0;
 }
 
 void PairThmc::write_restart(FILE *fp) {

@@ -5,16 +5,18 @@
 // pair gran/hooke/history keeps its shear history). All physics is in the thmc headers.
 //
 //   pair_style thmc [environment T P w | environment/atom] [update N] [kernel batch | scalar]
-//                   [normalisation published | exact | geometric]
+//                   [normalisation published | exact | geometric] [energy no | yes]
 //   pair_coeff I J [keyword value ...]     (named material parameters, library defaults otherwise)
 //   fix ID group thmc/form [saturation S] [at N]   (bonds form: fix_thmc_form.h)
 //   compute ID group thmc/stress/atom      (per-atom bond and grain virial: compute_thmc_stress_atom.h)
+//   compute ID group thmc/energy/atom      (per-atom stored and dissipated energy: compute_thmc_energy_atom.h)
 //
 // See examples/lammps/README.md for every keyword, the outputs and the restrictions.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "pair.h"
@@ -36,9 +38,20 @@ class PairThmc : public Pair {
   static constexpr int state_doubles = static_cast<int>(sizeof(State) / sizeof(double));
   /// `kernel batch` (the default): the contact loop's pairs W at a time through the batched law,
   /// over LAMMPS's interleaved x, v, omega arrays; same pairs, same order, same results.
-  using Batch = thmc::batch::LawBatch<Model, thmc::batch::simd::native_abi<double>>;
-  using Batcher = thmc::batch::LawPairBatcher<Batch, Batch::InterleavedSpheres>;
+  template <class M>
+  using BatchOf = thmc::batch::LawBatch<M, thmc::batch::simd::native_abi<double>>;
+  template <class M>
+  using BatcherOf = thmc::batch::LawPairBatcher<BatchOf<M>, typename BatchOf<M>::InterleavedSpheres>;
+  using Batch = BatchOf<Model>;
+  using Batcher = BatcherOf<Model>;
+  /// `energy yes`: the same law with the energy budget (the list's "all_energy"); the same State,
+  /// so the switch may change between runs.
+  using EnergyModel = thmc::compositions::AllEnergy::law<double>;
+  static_assert(std::is_same_v<EnergyModel::State, State>, "pair thmc: energy yes keeps the contact state");
 
+  /// The terms of the energy budget (thmc::EnergyIncrements: sliding, rolling, twisting, damping,
+  /// breakage, stiffness_change).
+  static constexpr int energy_terms = 6;
   /// pvector layout (summed over ranks by `compute pair thmc`).
   enum Extra {
     intact_bonds = 0,
@@ -49,9 +62,11 @@ class PairThmc : public Pair {
     total_coordination = particle_contacts + 2,   ///< 2 (pairs overlapping or bonded) / N
     bond_virial = particle_contacts + 3,  ///< 6 entries xx yy zz xy xz yz (N m): thmc::StressSums (eq. 25), bond part
     grain_virial = bond_virial + 6,       ///< 6 entries: the particle (grain) part, the rest of the pair virial
-    extra_count = grain_virial + 6
+    stored_energy = grain_virial + 6,     ///< energy yes: elastic energy in the contacts' springs now (J)
+    dissipated_energy = stored_energy + 1,  ///< energy yes: cumulative, thmc::EnergyIncrements' terms in order (J)
+    extra_count = dissipated_energy + energy_terms
   };
-  static_assert(particle_contacts == 10 && extra_count == 25, "pair thmc: the pvector layout is documented (README)");
+  static_assert(particle_contacts == 10 && extra_count == 32, "pair thmc: the pvector layout is documented (README)");
   /// svector layout (compute pair/local p1..p10), from the stored per-contact state.
   static constexpr int single_count = 10;
 
@@ -105,6 +120,15 @@ class PairThmc : public Pair {
   double **atom_virial_split() const { return split_vatom; }
   static constexpr int split_columns = 12;
 
+  // ---- per-atom energy (compute thmc/energy/atom; energy yes) -------------------------------------
+  /// Rows 0 .. nlocal + nghost - 1, energy_columns columns: the stored energy of the atom's contacts
+  /// now, then what they dissipated in the last step by term (thmc::EnergyIncrements' order), half
+  /// of each contact to each of its atoms (J); ghost rows still to be reverse-communicated. Null
+  /// unless `energy yes`.
+  double **atom_energy() const { return energy_atom; }
+  static constexpr int energy_columns = 1 + energy_terms;
+  bool energy_budget() const { return energy_on; }
+
   /// The state of contact (i, j) seen from i (thmc convention), for tests and single().
   static State swapped(const State &s);
 
@@ -134,6 +158,12 @@ class PairThmc : public Pair {
   double formation_reach = 0.0;            // radius multiplier the cutoff covers for formation (0: coefficients')
   double **split_vatom = nullptr;          // per-atom bond / grain virial (atom_virial_split)
   int split_vatom_rows = 0;
+  bool energy_on = false;                  // energy no | yes (pair_style keyword; restart settings)
+  double **energy_atom = nullptr;          // per-atom energy (atom_energy)
+  int energy_atom_rows = 0;
+  // cumulative dissipation (energy yes): base (identical on all ranks, restart) + delta (this rank)
+  double base_energy[energy_terms] = {};
+  double delta_energy[energy_terms] = {};
 
   // broken-bond counters: base (identical on all ranks, restart) + delta (this rank since last fold)
   double base_broken[thmc::BreakageCounts::modes] = {};
@@ -170,8 +200,12 @@ class PairThmc : public Pair {
   /// cleared when `commit`); true with `c` filled otherwise.
   bool gather_contact(int i, int j, double *slot, int *touch, bool commit, ContactInput &c);
   /// Stores the new state (when `commit`), adds forces, torques, the virial and the outputs.
+  /// `energy`: the step's increments (energy yes; nullptr otherwise).
   void scatter_contact(const ContactInput &c, const State &next, const thmc::ContactForces<double> &forces, bool commit,
-                       StepSums &sums);
+                       StepSums &sums, const thmc::EnergyIncrements<double> *energy = nullptr);
+  /// The contact loop with law M (Model, or EnergyModel for energy yes).
+  template <class M>
+  void step_contacts(bool commit, double step_dt, std::int64_t step, StepSums &sums);
 };
 
 }  // namespace LAMMPS_NS

@@ -1,5 +1,6 @@
 // The same styles as a LAMMPS plugin (LAMMPS built with the PLUGIN package): `plugin load thmc.so`
-// registers pair_style thmc, fix thmc/form and compute thmc/stress/atom.
+// registers pair_style thmc, fix thmc/form, compute thmc/stress/atom and compute thmc/energy/atom.
+#include "compute_thmc_energy_atom.h"
 #include "compute_thmc_stress_atom.h"
 #include "fix_thmc_form.h"
 #include "lammpsplugin.h"
@@ -13,6 +14,9 @@ Pair *pair_thmc_creator(LAMMPS *lmp) { return new PairThmc(lmp); }
 Fix *fix_thmc_form_creator(LAMMPS *lmp, int narg, char **arg) { return new FixThmcForm(lmp, narg, arg); }
 Compute *compute_thmc_stress_atom_creator(LAMMPS *lmp, int narg, char **arg) {
   return new ComputeThmcStressAtom(lmp, narg, arg);
+}
+Compute *compute_thmc_energy_atom_creator(LAMMPS *lmp, int narg, char **arg) {
+  return new ComputeThmcEnergyAtom(lmp, narg, arg);
 }
 }  // namespace
 
@@ -38,5 +42,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   plugin.name = "thmc/stress/atom";
   plugin.info = "per-atom bond and grain virial of pair thmc";
   plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&compute_thmc_stress_atom_creator);
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "thmc/energy/atom";
+  plugin.info = "per-atom stored and dissipated energy of pair thmc (energy yes)";
+  plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&compute_thmc_energy_atom_creator);
   (*register_plugin)(&plugin, lmp);
 }

@@ -1,6 +1,7 @@
 // thmc_register: inserts the creators of thmc's styles into the instance's style maps.
 #include "thmc_lammps.h"
 
+#include "compute_thmc_energy_atom.h"
 #include "compute_thmc_stress_atom.h"
 #include "fix_thmc_form.h"
 #include "force.h"
@@ -16,10 +17,14 @@ Fix *fix_thmc_form_creator(LAMMPS *lmp, int narg, char **arg) { return new FixTh
 Compute *compute_thmc_stress_atom_creator(LAMMPS *lmp, int narg, char **arg) {
   return new ComputeThmcStressAtom(lmp, narg, arg);
 }
+Compute *compute_thmc_energy_atom_creator(LAMMPS *lmp, int narg, char **arg) {
+  return new ComputeThmcEnergyAtom(lmp, narg, arg);
+}
 }  // namespace
 
 void thmc_register(LAMMPS *lmp) {
   (*lmp->force->pair_map)["thmc"] = &pair_thmc_creator;
   (*lmp->modify->fix_map)["thmc/form"] = &fix_thmc_form_creator;
   (*lmp->modify->compute_map)["thmc/stress/atom"] = &compute_thmc_stress_atom_creator;
+  (*lmp->modify->compute_map)["thmc/energy/atom"] = &compute_thmc_energy_atom_creator;
 }

@@ -32,7 +32,10 @@ if(THMC_LAMMPS_HAS_PLUGIN)
            COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPair.ForcesAndTorquesEqualTheLibrary)
   add_test(NAME ${_t}environment_updates
            COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPair.PerAtomEnvironmentFollowedByTheBond)
-  set_tests_properties(${_t}bonded_pair ${_t}environment_updates PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  add_test(NAME ${_t}energy
+           COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPair.EnergiesEqualTheLibrary)
+  set_tests_properties(${_t}bonded_pair ${_t}environment_updates ${_t}energy
+                       PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 else()
   add_executable(thmc_lammps_bonded_pair_test bonded_pair_test.cpp)
   target_link_libraries(thmc_lammps_bonded_pair_test PRIVATE thmc_lammps_styles GTest::gtest)
@@ -193,6 +196,17 @@ foreach(change state_doubles features layout coefficients legacy history format2
   set_tests_properties(${_t}refuses_restart_${change} PROPERTIES FIXTURES_REQUIRED altered_${change}
                        ENVIRONMENT "${_mpi_env}" PASS_REGULAR_EXPRESSION "${_refusal_${change}}")
 endforeach()
+
+# 3a. A restart file of format 3 (before the energy budget: no energy fields) is read, with energy
+#     no and no dissipation so far: the same table, to the bit, as the unaltered file.
+add_test(NAME ${_t}alter_restart_format3
+         COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_format3.restart format3)
+set_tests_properties(${_t}alter_restart_format3 PROPERTIES FIXTURES_REQUIRED restart_file FIXTURES_SETUP altered_format3)
+set(_restart altered_format3.restart)
+run_sample(second_format3 1 -var mode second)
+set(_restart sample.restart)
+set_tests_properties(${_t}run_second_format3 PROPERTIES FIXTURES_REQUIRED altered_format3)
+compare(restart_reads_format3 second second_format3 0 ${_after})
 
 # 4. The same sample on 1 and 2 MPI ranks: the same broken-bond counts, the same stress history to
 #    round-off (and a 1-rank restart file continued on 2 ranks).

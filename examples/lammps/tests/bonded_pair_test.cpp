@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "atom.h"
+#include "compute.h"
 #include "domain.h"
 #include "fix.h"
 #include "force.h"
@@ -97,11 +98,18 @@ struct Sample {
   int step;
   int listed_from;  // the atom (tag) whose neighbor list holds the pair
   std::array<double, 3> f1, f2, t1, t2;
+  // energy yes: the pair's stored and cumulative dissipated energy (pvector), compute
+  // thmc/energy/atom's rows of atoms 1 and 2
+  double stored = 0;
+  std::array<double, PairThmc::energy_terms> dissipated{};
+  std::array<double, PairThmc::energy_columns> atom1{}, atom2{};
 };
 std::vector<Sample> recorded;
 
 // Per-atom environment of the second test: atom 1's salinity rises during the run.
 bool per_atom_environment = false;
+// The energy test: the run defines compute thmc/energy/atom (ID "energy").
+bool energy_compute = false;
 double salinity_1(double t) { return 2.0 + 6.0 * t / (steps * dt); }
 void set_environment(LAMMPS *lmp, double t) {
   Atom *atom = lmp->atom;
@@ -151,6 +159,18 @@ class FixPrescribe : public Fix {
       s.t1[c] = atom->torque[i][c];
       s.t2[c] = atom->torque[j][c];
     }
+    const int e = modify->find_compute("energy");
+    if (e >= 0) {
+      const double *extra = force->pair->pvector;
+      s.stored = extra[PairThmc::stored_energy];
+      for (int k = 0; k < PairThmc::energy_terms; ++k) s.dissipated[k] = extra[PairThmc::dissipated_energy + k];
+      Compute *c = modify->compute[e];
+      c->compute_peratom();
+      for (int k = 0; k < PairThmc::energy_columns; ++k) {
+        s.atom1[k] = c->array_atom[i][k];
+        s.atom2[k] = c->array_atom[j][k];
+      }
+    }
     recorded.push_back(s);
   }
 };
@@ -171,6 +191,8 @@ const char *name(thmc::Normalisation n) {
 struct LibraryRun {
   std::vector<Model::State> states;
   std::vector<thmc::ContactForces<double>> forces;
+  std::vector<thmc::EnergyIncrements<double>> energy;  // each step's (the law with the energy budget)
+  std::vector<double> stored;                          // stored energy after each step
   int updates = 0;
   thmc::HydrateProperties<double> formation{};
 };
@@ -196,10 +218,13 @@ LibraryRun run_library(int update_every, thmc::Normalisation reading) {
       ++out.updates;
     }
     const thmc::PairKinematics<double> kin{k.x1, k.x2, k.v1, k.v2, k.w1, k.w2, r1, r2};
-    const Model::StepResult r = Model::step(params, state, kin, dt, s.step);
+    // (the law with the energy budget: the same state and forces, and the step's energy)
+    const PairThmc::EnergyModel::StepResult r = PairThmc::EnergyModel::step(params, state, kin, dt, s.step);
     state = r.state;
     out.states.push_back(state);
     out.forces.push_back(r.forces);
+    out.energy.push_back(r.forces.energy);
+    out.stored.push_back(Model::stored_energy(params, state, r1, r2).total());
   }
   return out;
 }
@@ -234,6 +259,7 @@ void run_and_compare(const std::string &style, int update_every, thmc::Normalisa
   if (per_atom_environment) set_environment(lmp, 0.0);
   lmp->input->one("fix form all thmc/form");
   lmp->input->one("fix move all prescribe");
+  if (energy_compute) lmp->input->one("compute energy all thmc/energy/atom");
   lmp->input->one("run " + std::to_string(steps));
   delete lmp;
 
@@ -295,6 +321,50 @@ TEST(LammpsBondedPair, ForcesAndTorquesEqualTheLibrary) {
   per_atom_environment = false;
   run_and_compare("environment 278.0 10.0e6 3.0 normalisation published", 0, thmc::Normalisation::published,
                   thmc::Normalisation::exact);
+}
+
+// energy yes: the pair's stored energy and cumulative dissipation (compute pair thmc 26-32) and
+// compute thmc/energy/atom's rows equal the library's energy budget driven with the same motion,
+// through the bond's breakage and the collisions after it.
+TEST(LammpsBondedPair, EnergiesEqualTheLibrary) {
+  per_atom_environment = false;
+  energy_compute = true;
+  run_and_compare("environment 278.0 10.0e6 3.0 normalisation published energy yes", 0, thmc::Normalisation::published,
+                  thmc::Normalisation::exact);
+  energy_compute = false;
+  const LibraryRun lib = run_library(0, thmc::Normalisation::published);
+  thmc::EnergyIncrements<double> total{};
+  double worst = 0, largest_stored = 0;
+  const auto close = [&](double a, double b, double scale) {
+    const double e = std::fabs(a - b) / scale;
+    worst = std::fmax(worst, e);
+    return e;
+  };
+  for (std::size_t n = 0; n < recorded.size(); ++n) {
+    const Sample &s = recorded[n];
+    total += lib.energy[n];
+    largest_stored = std::fmax(largest_stored, lib.stored[n]);
+    const thmc::EnergyIncrements<double> &d = lib.energy[n];
+    const double terms[PairThmc::energy_terms] = {total.sliding, total.rolling, total.twisting,
+                                                  total.damping, total.breakage, total.stiffness_change};
+    const double step_terms[PairThmc::energy_terms] = {d.sliding, d.rolling, d.twisting, d.damping, d.breakage,
+                                                       d.stiffness_change};
+    const double scale = std::fmax(lib.stored[n], 1e-300);
+    EXPECT_LE(close(s.stored, lib.stored[n], scale), 1e-12) << "step " << s.step;
+    EXPECT_LE(close(s.atom1[0] + s.atom2[0], lib.stored[n], scale), 1e-12) << "step " << s.step;
+    for (int k = 0; k < PairThmc::energy_terms; ++k) {
+      const double cumulative = std::fmax(std::fabs(terms[k]), 1e-300);
+      EXPECT_LE(close(s.dissipated[k], terms[k], cumulative), 1e-12) << "step " << s.step << " term " << k;
+      EXPECT_LE(close(s.atom1[1 + k] + s.atom2[1 + k], step_terms[k], std::fmax(std::fabs(step_terms[k]), 1e-300)), 1e-12)
+          << "step " << s.step << " term " << k;
+    }
+  }
+  EXPECT_GT(total.breakage, 0.0);
+  EXPECT_GT(total.sliding + total.rolling + total.twisting, 0.0);
+  std::printf("bonded pair, energy yes: largest stored %.4g J, released at breakage %.4g J, slip after it %.4g J "
+              "(sliding %.3g rolling %.3g twisting %.3g); worst relative difference %.3g\n",
+              largest_stored, total.breakage, total.sliding + total.rolling + total.twisting, total.sliding,
+              total.rolling, total.twisting, worst);
 }
 
 // Per-atom T, P, w (the bond sees the mean of its grains), salinity rising in time, the bond's
