@@ -93,7 +93,7 @@ TEST(CheckedEntries, TimeStepAndSizeEffectAndZoneBoundary) {
   EXPECT_EQ(refused([&] { thmc::validate(e); }), "size_effect.alpha");
   EXPECT_EQ(thmc::zone_boundary_pressure(278.0, 3.0), thmc::unchecked::zone_boundary_pressure(278.0, 3.0));
   EXPECT_EQ(refused([] { thmc::zone_boundary_pressure(-3.0, 0.0); }), "temperature T");
-  EXPECT_EQ(refused([] { thmc::zone_boundary_pressure(1e-300, 0.0); }), "result of zone_boundary_pressure");
+  EXPECT_EQ(refused([] { thmc::zone_boundary_pressure(1e-300, 0.0); }), "temperature T");  // (degrees C?)
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // Kernels never throw: they are noexcept and trust input validated once.
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -30,26 +31,14 @@ private:
 
 namespace detail {
 
-/// The shortest decimal form of value that reads back to the same number (0.6, not
-/// 0.59999999999999998); doubles are read back as doubles.
+/// The shortest decimal form of value that reads back to the same number, as std::to_chars gives
+/// it (0.6, not 0.59999999999999998; 30, not 3e+01); doubles are read back as doubles.
 inline std::string shortest_decimal(long double value) {
-  if (!std::isfinite(value)) {
-    std::ostringstream os;
-    os << value;
-    return os.str();
-  }
+  char text[64];
   const bool is_double = static_cast<long double>(static_cast<double>(value)) == value;
-  std::string text;
-  for (int digits = 1; digits <= 21; ++digits) {
-    std::ostringstream os;
-    os.precision(digits);
-    os << value;
-    text = os.str();
-    const bool same = is_double ? std::strtod(text.c_str(), nullptr) == static_cast<double>(value)
-                                : std::strtold(text.c_str(), nullptr) == value;
-    if (same) break;
-  }
-  return text;
+  const std::to_chars_result r = is_double ? std::to_chars(text, text + sizeof text, static_cast<double>(value))
+                                           : std::to_chars(text, text + sizeof text, value);
+  return std::string(text, r.ptr);
 }
 
 [[noreturn]] inline void throw_invalid(const char* parameter, long double value, const char* unit,

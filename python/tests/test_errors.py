@@ -205,3 +205,17 @@ def test_contact_law_type_errors():
         thmc.step(params, thmc.contact_state("full", 2), kin, 1e-8)
     with pytest.raises(TypeError, match="resistances must be"):
         thmc.shear_resistance(0.0, 5.0)
+
+
+@pytest.mark.parametrize("call, parameter, hint", [
+    (lambda: thmc.hydrate_properties(5.0, 10e6, 3.0), "temperature T = 5 K", "a temperature in degrees C or F?"),
+    (lambda: thmc.hydrate_properties(278.0, 10.0, 3.0), "pressure P = 10 Pa", "a pressure in MPa or bar?"),
+    (lambda: thmc.hydrate_properties(278.0, 3e9, 3.0), "pressure P = 3e+09 Pa", "beyond any sediment"),
+    (lambda: thmc.stability_distance(1.0, 10e6, 3.0), "temperature T = 1 K", "degrees C or F"),
+    (lambda: thmc.equilibrium_pressure(700.0, 0.0), "temperature T = 700 K", "critical point of water"),
+])
+def test_unit_mistakes_are_refused_naming_the_likely_unit(call, parameter, hint):
+    """A value no user can mean (thmc/hydrate/domain.hpp) is refused, never answered with numbers."""
+    with pytest.raises(ValueError) as e:
+        call()
+    assert parameter in str(e.value) and hint in str(e.value), str(e.value)

@@ -51,6 +51,7 @@ TEST(PaperCurve, EquilibriumTemperatureInvertsPressure) {
   for (double w : {0.0, 3.0, 10.0, 26.4})
     for (double T = 150; T <= 330; T += 2.5) {
       const double P = thmc::equilibrium_pressure(T, w);
+      if (P < thmc::domain::min_pressure || P > thmc::domain::max_pressure) continue;  // outside the domain
       EXPECT_NEAR(thmc::equilibrium_temperature(P, w), T, 4e-14 * T) << "T = " << T << ", w = " << w;
     }
   // Exactly at the kink and in long double.
@@ -139,15 +140,30 @@ TEST(Equilibrium, AllRealTypesAgree) {
               thmc::equilibrium_temperature<MoridisCurve>(1e7, 0.0), 1e-3);
 }
 
+// At the ends of the model's domain (thmc/hydrate/domain.hpp) the results are finite.
 TEST(Equilibrium, ExtremeInputsAreFinite) {
   for (double w : {0.0, 1e-12, 13.0, 26.0, 26.4})
-    for (double T : {1.0, 100.0, thmc::kink_temperature(w), 400.0, 1e6}) {
+    for (double T : {thmc::domain::min_temperature, thmc::kink_temperature(w), 400.0, thmc::domain::max_temperature}) {
       const double P = thmc::equilibrium_pressure(T, w);
       EXPECT_TRUE(std::isfinite(P) && P >= 0) << T << ' ' << w;
     }
-  EXPECT_TRUE(std::isfinite(thmc::equilibrium_temperature(1e-300, 26.4)));
-  EXPECT_TRUE(std::isfinite(thmc::equilibrium_temperature(1e20, 0.0)));
+  EXPECT_TRUE(std::isfinite(thmc::equilibrium_temperature(thmc::domain::min_pressure, 26.4)));
+  EXPECT_TRUE(std::isfinite(thmc::equilibrium_temperature(thmc::domain::max_pressure, 0.0)));
+  EXPECT_TRUE(std::isfinite(thmc::unchecked::equilibrium_temperature(1e-300, 26.4)));
   EXPECT_EQ(thmc::unchecked::equilibrium_temperature(1e22, 0.0), kInf);  // above P0 exp(35): no T_eq
+}
+
+// A temperature or pressure no user can mean is refused, naming the likely unit (domain.hpp).
+TEST(Equilibrium, UnitMistakesAreRefusedNamingTheUnit) {
+  expect_invalid([] { thmc::equilibrium_pressure(5.0, 3.0); }, "temperature T",
+                 "invalid temperature T = 5 K (must be >= 100 K: far colder than any condition of the model; a "
+                 "temperature in degrees C or F? 5 C = 41 F = 278.15 K)");
+  expect_invalid([] { thmc::equilibrium_pressure(41.0, 3.0); }, "temperature T", "degrees C or F");
+  expect_invalid([] { thmc::equilibrium_pressure(700.0, 3.0); }, "temperature T", "critical point of water");
+  expect_invalid([] { thmc::equilibrium_temperature(10.0, 3.0); }, "pressure P",
+                 "invalid pressure P = 10 Pa (must be >= 1000 Pa: below any hydrate's stability (2.2 MPa at 273 K); "
+                 "a pressure in MPa or bar? 10 MPa = 100 bar = 1e7 Pa)");
+  expect_invalid([] { thmc::equilibrium_temperature(3e9, 3.0); }, "pressure P", "1 GPa");
 }
 
 TEST(Equilibrium, InvalidInputsThrowNamingTheParameter) {
@@ -160,6 +176,7 @@ TEST(Equilibrium, InvalidInputsThrowNamingTheParameter) {
   expect_invalid([] { thmc::equilibrium_temperature(0.0, 0.0); }, "pressure P");
   expect_invalid([] { thmc::equilibrium_temperature(kInf, 0.0); }, "pressure P");
   expect_invalid([] { thmc::equilibrium_temperature(1e22, 0.0); }, "pressure P");
+  expect_invalid([] { thmc::equilibrium_pressure(99.9, 0.0); }, "temperature T");
   expect_invalid([] { thmc::kink_temperature(30.0); }, "salinity w");
   expect_invalid([] { thmc::salinity_factor(-1.0); }, "salinity w");
   expect_invalid([] { thmc::equilibrium_pressure<MoridisCurve>(278.0, 3.0); }, "salinity w");

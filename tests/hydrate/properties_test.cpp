@@ -84,7 +84,7 @@ TEST(HydrateProperties, InvariantsAndSolversOverAWideGrid) {
   // 0 <= sigma_t <= min(sigma_c, max(0, P - P_eq)); E finite >= E50(0); every solver gives the same sigma_t.
   for (Normalisation n : {Normalisation::published, Normalisation::geometric})
     for (double T = 150; T <= 330; T += 12)
-      for (double P = 1e3; P <= 1e10; P *= 7.3)
+      for (double P = 1e3; P <= thmc::domain::max_pressure; P *= 7.3)  // the domain (domain.hpp)
         for (double w : {0.0, 3.0, 10.0, 26.4}) {
           HydrateOptions<double> o{};
           o.normalisation = n;

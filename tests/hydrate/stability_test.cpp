@@ -233,9 +233,9 @@ TEST(Stability, ExtremeInputsAreFinite) {
   for (Normalisation n : {Normalisation::published, Normalisation::exact, Normalisation::geometric})
     for (double w : {0.0, 1e-9, 13.0, 26.0, 26.4}) {
       const double Tk = thmc::kink_temperature(w);
-      for (double T : {1.0, 200.0, Tk, 278.0, 1e5})
-        for (double P : {1.0, thmc::equilibrium_pressure(T, w), kP0, 1e9, 1e15}) {
-          if (!(P > 0)) continue;
+      for (double T : {thmc::domain::min_temperature, 200.0, Tk, 278.0, thmc::domain::max_temperature})
+        for (double P : {thmc::domain::min_pressure, thmc::equilibrium_pressure(T, w), kP0, thmc::domain::max_pressure}) {
+          if (!(P >= thmc::domain::min_pressure && P <= thmc::domain::max_pressure)) continue;
           const double L = thmc::stability_distance(T, P, w, n);
           EXPECT_TRUE(std::isfinite(L) && L >= 0) << T << ' ' << P << ' ' << w;
         }

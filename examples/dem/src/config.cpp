@@ -26,6 +26,7 @@ struct Key {
   bool lo_open;
   const char* choices;     // strings: "a|b|c", or nullptr for any text
   const char* meaning;
+  std::string (*domain)(double) = nullptr;  // the library's domain check (thmc/hydrate/domain.hpp), if any
 };
 
 // The keys of one library parameter table: "<prefix><name>", with the library's unit, range and meaning.
@@ -60,8 +61,9 @@ std::vector<Key> make_keys() {
       {"sample.prepare_tolerance", &Config::prepare_tolerance, "", 0, 1, true, nullptr, "equilibrium: mean unbalanced / mean contact force"},
       {"sample.file", &Config::sample_file, "", 0, 0, false, nullptr, "start from this prepared sample (test=prepare writes one)"},
       {"hydrate.enabled", &Config::hydrate, "", 0, 0, false, nullptr, "false: pure sand, no bonds"},
-      {"hydrate.temperature", &Config::temperature, "K", 0, inf, true, nullptr, "T"},
-      {"hydrate.pore_pressure", &Config::pore_pressure, "Pa", 0, inf, true, nullptr, "P"},
+      {"hydrate.temperature", &Config::temperature, "K", 0, inf, true, nullptr, "T", &thmc::domain::temperature_problem},
+      {"hydrate.pore_pressure", &Config::pore_pressure, "Pa", 0, inf, true, nullptr, "P",
+       &thmc::domain::pressure_problem},
       {"hydrate.salinity", &Config::salinity, "wt%", 0, 26.4, false, nullptr, "w, NaCl"},
       {"hydrate.normalisation", &Config::normalisation, "", 0, 0, false, "published|exact|geometric", "reading of eqs. 21/22"},
       {"hydrate.saturation", &Config::saturation, "", 0, 1, true, nullptr, "target S_MH; lambda is solved from it"},
@@ -157,6 +159,10 @@ void set(Config& c, const Key& k, const std::string& value, const std::string& o
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0') bad(k, value, origin, "not a number");
     check_range(k, v, value, origin);
+    if (k.domain) {
+      const std::string why = k.domain(v);
+      if (!why.empty()) bad(k, value, origin, why);
+    }
     c.**d = v;
   } else if (auto i = std::get_if<std::int64_t Config::*>(&k.field)) {
     char* end = nullptr;

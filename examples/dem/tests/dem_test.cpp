@@ -55,6 +55,12 @@ TEST(Config, BadValuesAreNamed) {
       {"hydrate.normalisation=round", "key 'hydrate.normalisation' = 'round': must be one of published|exact|geometric"},
       {"load.final_stress=abc", "key 'load.final_stress' = 'abc' Pa: not a number"},
       {"hydrate.enabled=maybe", "key 'hydrate.enabled' = 'maybe': must be true or false"},
+      // input no user can mean, refused with the likely unit mistake (the library's domain)
+      {"hydrate.temperature=5", "key 'hydrate.temperature' = '5' K: must be >= 100 K: far colder than any "
+                                "condition of the model; a temperature in degrees C or F? 5 C = 41 F = 278.15 K"},
+      {"hydrate.pore_pressure=10", "key 'hydrate.pore_pressure' = '10' Pa: must be >= 1000 Pa: below any hydrate's "
+                                   "stability (2.2 MPa at 273 K); a pressure in MPa or bar? 10 MPa = 100 bar = 1e7 Pa"},
+      {"hydrate.pore_pressure=3e9", "key 'hydrate.pore_pressure' = '3e9' Pa: must be <= 1e+09 Pa (1 GPa)"},
   };
   for (const auto& [assignment, message] : cases) {
     Config c;

@@ -548,8 +548,14 @@ void PairThmc::settings(int narg, char **arg) {
       environment_per_atom = false;
       for (int k = 0; k < 3; ++k) {
         environment_text[k] = arg[iarg + 1 + k];
-        if (environment_text[k].compare(0, 2, "v_") != 0)
-          utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);  // a number: checked now
+        if (environment_text[k].compare(0, 2, "v_") != 0) {  // a number: checked now, against the model's domain
+          const double v = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+          const std::string why = k == 0 ? thmc::domain::temperature_problem(v)
+                                  : k == 1 ? thmc::domain::pressure_problem(v) : std::string();
+          if (!why.empty())
+            error->all(FLERR, fmt::format("pair_style thmc environment: {} = {} {}: {}", k == 0 ? "T" : "P",
+                                          arg[iarg + 1 + k], k == 0 ? "K" : "Pa", why));
+        }
       }
       iarg += 4;
     } else if (strcmp(arg[iarg], "environment/atom") == 0) {
@@ -618,6 +624,12 @@ void PairThmc::coeff(int narg, char **arg) {
 }
 
 void PairThmc::init_style() {
+  // The law's parameters, positions, forces and the environment are SI (m, kg, s, N, Pa, K): in
+  // another unit style every number would be read at the wrong scale.
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, fmt::format("pair thmc needs units si (the thmc law is in SI: m, kg, s, N, Pa, K); this "
+                                  "input has units {}",
+                                  update->unit_style));
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "pair thmc requires atom attributes radius, omega, torque (atom_style sphere)");
   if (comm->ghost_velocity == 0)

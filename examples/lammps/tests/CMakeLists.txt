@@ -166,6 +166,23 @@ set_tests_properties(${_t}refuses_normalisation PROPERTIES ENVIRONMENT "${_mpi_e
 run_sample(full_scalar 1 -var kernel scalar)
 compare(kernel_batch_equals_scalar full full_scalar 0)
 
+# 2d. Input a user cannot mean: another unit style, a temperature in degrees C, a pressure in MPa.
+add_test(NAME ${_t}refuses_units_metal
+         COMMAND ${_lmp} -in ${_deck} -log none -var units metal -var steps 10
+                 -var out ${_runs}/refused_units.txt -var csv ${_runs}/refused_units.csv ${_lmp_args})
+add_test(NAME ${_t}refuses_celsius
+         COMMAND ${_lmp} -in ${_deck} -log none -var environment "5.0 10.0e6 3.0" -var steps 10
+                 -var out ${_runs}/refused_celsius.txt -var csv ${_runs}/refused_celsius.csv ${_lmp_args})
+add_test(NAME ${_t}refuses_megapascal
+         COMMAND ${_lmp} -in ${_deck} -log none -var environment "278.0 10 3.0" -var steps 10
+                 -var out ${_runs}/refused_mpa.txt -var csv ${_runs}/refused_mpa.csv ${_lmp_args})
+set_tests_properties(${_t}refuses_units_metal PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair thmc needs units si .the thmc law is in SI: m, kg, s, N, Pa, K.; this input has units metal")
+set_tests_properties(${_t}refuses_celsius PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair_style thmc environment: T = 5.0 K: must be >= 100 K: far colder than any condition of the model; a temperature in degrees C or F")
+set_tests_properties(${_t}refuses_megapascal PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair_style thmc environment: P = 10 Pa: must be >= 1000 Pa: below any hydrate's stability .2.2 MPa at 273 K.; a pressure in MPa or bar")
+
 # 3. Restart files that this build cannot continue: the restart of test 2, altered as another build
 #    (contact state of another size, feature composition, layout or parameter table), an older pair
 #    thmc (no layout record; settings of format 2, before the library's fingerprint) or damage (another history length in fix neigh/history) would write it.

@@ -87,8 +87,8 @@ THMC_HD inline Real dissociation_time(Real radius, Real temperature, Real pressu
 namespace detail {
 template <class Real>
 void require_dissociation_inputs(Real temperature, Real pressure, Real salinity, const DissociationParameters<Real>& p) {
-  require_positive("temperature T", temperature, "K");
-  require_positive("pressure P", pressure, "Pa");
+  require_temperature(temperature);
+  require_pressure(pressure);
   require_salinity(salinity);
   require_positive("dissociation rate_constant", p.rate_constant, "mol/(m^2 Pa s)");
   require_non_negative("dissociation activation_temperature", p.activation_temperature, "K");

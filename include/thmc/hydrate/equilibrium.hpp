@@ -14,6 +14,7 @@
 
 #include "thmc/config.hpp"
 #include "thmc/error.hpp"
+#include "thmc/hydrate/domain.hpp"
 #include "thmc/math/roots.hpp"
 
 namespace thmc {
@@ -189,7 +190,7 @@ Real kink_temperature(Real salinity) {
 /// Equilibrium pressure [Pa] (eqs. 15/18 for PaperCurve). Checked.
 template <class Curve = PaperCurve, class Real>
 Real equilibrium_pressure(Real temperature, Real salinity) {
-  detail::require_positive("temperature T", temperature, "K");
+  detail::require_temperature(temperature);
   detail::require_salinity(salinity);
   Curve::check_temperature(temperature, salinity);
   return unchecked::equilibrium_pressure<Curve>(temperature, salinity);
@@ -198,7 +199,7 @@ Real equilibrium_pressure(Real temperature, Real salinity) {
 /// Equilibrium temperature [K]: exact inverse for PaperCurve, bracketed solve for MoridisCurve. Checked.
 template <class Curve = PaperCurve, class Real>
 Real equilibrium_temperature(Real pressure, Real salinity) {
-  detail::require_positive("pressure P", pressure, "Pa");
+  detail::require_pressure(pressure);
   detail::require_salinity(salinity);
   Curve::check_pressure(pressure, salinity);
   return unchecked::equilibrium_temperature<Curve>(pressure, salinity);

@@ -130,8 +130,8 @@ THMC_HD inline Real stability_distance(Real temperature, Real pressure, Real sal
 namespace detail {
 template <class Real>
 void require_state(Real temperature, Real pressure, Real salinity) {
-  require_positive("temperature T", temperature, "K");
-  require_positive("pressure P", pressure, "Pa");
+  require_temperature(temperature);
+  require_pressure(pressure);
   require_salinity(salinity);
 }
 inline void require_normalisation(Normalisation normalisation) { require_named("normalisation", normalisation); }
@@ -159,7 +159,7 @@ Stability<Real> stability(Real temperature, Real pressure, Real salinity,
 /// and a finite result (exp overflows for T near 0).
 template <class Real>
 Real zone_boundary_pressure(Real temperature, Real salinity) {
-  detail::require_positive("temperature T", temperature, "K");
+  detail::require_temperature(temperature);
   detail::require_salinity(salinity);
   return detail::finite_result("zone_boundary_pressure", unchecked::zone_boundary_pressure(temperature, salinity));
 }
