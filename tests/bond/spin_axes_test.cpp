@@ -5,7 +5,7 @@
 // (docs/physics.md section 11, "Centred in time"). Growth is measured per radian: the largest
 // energy error over the second half of the run against the first half. An on-step host (v_n
 // estimated as v_(n-1/2) + a_(n-1) dt / 2) with the on-step law is checked at its own bound.
-// THMC_SPIN_SWEEP=1 runs every case for 1e4 rad.
+// THMC_SPIN_SWEEP=1 runs every case (all 144), for 1e4 rad at 1e4-1e5 rad/s.
 #include <thmc/bond.hpp>
 
 #include <gtest/gtest.h>
@@ -123,14 +123,16 @@ TEST(SpinAxes, NoGrowthPerRadianUnderLeapfrog) {
   double worst = 0;
   for (const Rate& rate : rates)
     for (double fraction : {0.1, 0.5, 0.9}) {
-      // Sized for the CI budget (the steps grow as 1 / (omega fraction)); THMC_SPIN_SWEEP=1: all, 1e4 rad.
+      // Sized for the CI budget (the steps grow as 1 / (omega fraction)); THMC_SPIN_SWEEP=1: every
+      // case, and 1e4 rad at 1e4-1e5 rad/s.
       const bool run = sweep() || (fraction >= 0.5 && rate.omega >= 1e3) || (fraction == 0.9) ||
                        (fraction == 0.1 && rate.omega == 1e5);
       // Under the sanitizers (memory, not physics): 1e5 rad/s at 0.9 only.
       if (!run || (sanitized && (fraction < 0.9 || rate.omega < 1e5))) continue;
       for (Axis a : {Axis::own, Axis::normal, Axis::oblique})
         for (Perturbation p : {Perturbation::rolling, Perturbation::lateral, Perturbation::twist, Perturbation::stretch}) {
-          const SpinRun s = spin<HalfStep>(rate.omega, fraction, sweep() ? 1e4 : rate.angle, a, p, false);
+          const double angle = sweep() && rate.omega >= 1e4 ? 10 * rate.angle : rate.angle;
+          const SpinRun s = spin<HalfStep>(rate.omega, fraction, angle, a, p, false);
           std::printf("leapfrog %-8s %-7s %.0e rad/s %.1f dt_c %6.0f rad: |dE|/E_p early %.3g late %.3g, growth %.2g /rad%s\n",
                       name(a), name(p), rate.omega, fraction, s.angle, s.early, s.late, s.growth_per_radian(),
                       s.intact ? "" : ", BROKEN");

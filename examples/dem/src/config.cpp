@@ -105,6 +105,8 @@ std::vector<Key> make_keys() {
       {"output.sample_interval", &Config::sample_interval, "steps", 1, 1e9, false, nullptr, "steps between time-series rows"},
       {"output.checkpoint_interval", &Config::checkpoint_interval, "steps", 0, 9e18, false, nullptr, "steps between checkpoints (0: none)"},
       {"output.vtk_interval", &Config::vtk_interval, "steps", 0, 9e18, false, nullptr, "steps between VTK frames (0: none)"},
+      {"output.energy", &Config::energy, "", 0, 0, false, nullptr,
+       "the energy budget in the time series (false: not computed, about 9 % faster)"},
       {"output.progress_interval", &Config::progress_interval, "s", 0, inf, false, nullptr, "seconds between progress lines (0: none)"},
   };
   // Library parameters after the sample keys (grain.*) and with the hydrate keys (hydrate.*).

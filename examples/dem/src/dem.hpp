@@ -59,14 +59,18 @@ class checkpoint_error : public config_error {
 };
 
 using Vec = thmc::Vec3<double>;
-/// The composition the DEM runs, by its name in the library's list (thmc/compositions.hpp):
-/// "all_energy", the paper's law with environment updates (test = env moves T, P, w under the
-/// bonds) and the energy budget (the energy columns of the time series).
-using Composition = thmc::compositions::AllEnergy;
+/// The composition the DEM runs, by its name in the library's list (thmc/compositions.hpp): "all",
+/// the paper's law with environment updates (test = env moves T, P, w under the bonds); with
+/// output.energy (the default) "all_energy", the same law with the energy budget, on the same states.
+using Composition = thmc::compositions::All;
 using Model = Composition::law<double>;
+using EnergyModel = thmc::compositions::AllEnergy::law<double>;
 using State = Model::State;
+static_assert(std::is_same_v<EnergyModel::State, State>, "the energy budget keeps the contact state");
 #if THMC_DEM_BATCH
-using Batcher = thmc::batch::LawPairBatcher<thmc::batch::LawBatch<Model>>;  // numerics.kernel = batch
+template <class Law>
+using BatcherOf = thmc::batch::LawPairBatcher<thmc::batch::LawBatch<Law>>;  // numerics.kernel = batch
+using Batcher = BatcherOf<Model>;
 #endif
 
 /// One listed pair i < j and its contact state.
@@ -255,6 +259,7 @@ class Simulation {
   struct NoSample {};
   Simulation(const Config& config, NoSample);
   template <bool Measured> void forces_impl();
+  template <class Law, class Finish> void step_contacts(const Finish& finish);
   void integrate();
   void move_walls();
   void update_time_step();

@@ -302,7 +302,7 @@ void Simulation::apply_environment(double t) {
     if (k < 0 || !Model::bonded(contacts_[std::size_t(k)].state)) continue;
     State& state = contacts_[std::size_t(k)].state;
     const Contact& c = contacts_[std::size_t(k)];  // the change of its stored energy is unworked (section 16)
-    const double before = Model::stored_energy(params_, state, r_[c.i], r_[c.j]).total();
+    const double before = cfg_.energy ? Model::stored_energy(params_, state, r_[c.i], r_[c.j]).total() : 0.0;
 #if THMC_DEM_DISSOCIATION
     if (h.compressive_strength > 0) {
       env_kept_[b] = h;
@@ -319,7 +319,7 @@ void Simulation::apply_environment(double t) {
     (void)p;
 #endif
     state = Model::update_environment(state, h);
-    energy_.tally.environment += Model::stored_energy(params_, state, r_[c.i], r_[c.j]).total() - before;
+    if (cfg_.energy) energy_.tally.environment += Model::stored_energy(params_, state, r_[c.i], r_[c.j]).total() - before;
   }
   env_.stable_bonds = stable;
   env_.increment_start_step = step_;

@@ -270,12 +270,14 @@ void Simulation::write_summary() const {
   j["neighbour_rebuilds"] = rebuilds_;
   // The energy budget over the run (J; docs/physics.md section 16), its residual also relative
   // to the boundary work.
-  j["energy_boundary_work_J"] = digits8(last.boundary_work);
-  j["energy_dissipated_J"] = digits8(last.dissipated_sliding + last.dissipated_rolling + last.dissipated_twisting +
-                                     last.released_breakage + last.dissipated_local_damping);
-  j["energy_residual_J"] = digits8(last.energy_residual);
-  j["energy_residual_relative"] =
-      digits8(last.boundary_work != 0 ? last.energy_residual / std::fabs(last.boundary_work) : 0.0);
+  if (cfg_.energy) {
+    j["energy_boundary_work_J"] = digits8(last.boundary_work);
+    j["energy_dissipated_J"] = digits8(last.dissipated_sliding + last.dissipated_rolling + last.dissipated_twisting +
+                                       last.released_breakage + last.dissipated_local_damping);
+    j["energy_residual_J"] = digits8(last.energy_residual);
+    j["energy_residual_relative"] =
+        digits8(last.boundary_work != 0 ? last.energy_residual / std::fabs(last.boundary_work) : 0.0);
+  }
   for (const auto& [key, value] : env_summary()) j[key] = digits8(value);  // test = env
   write_atomically(cfg_.out + "/summary.json", j.dump(2) + "\n");
 }

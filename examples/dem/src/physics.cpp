@@ -240,7 +240,8 @@ void Simulation::forces_impl() {
   }
   // A contact's new state and forces into the sums. The contact still holds its state before the
   // step (bond_event compares the two).
-  const auto finish = [&](Contact& c, const State& next, const Model::Forces& fc) {
+  const auto finish = [&](Contact& c, const State& next, const thmc::ContactForces<double>& fc,
+                          const thmc::EnergyIncrements<double>* energy) {
     const Vec d = x_[c.j] - x_[c.i];
     const double rs = r_[c.i] + r_[c.j];
     const bool touching = thmc::dot(d, d) < rs * rs;
@@ -259,7 +260,7 @@ void Simulation::forces_impl() {
       if (no_strength) ++env_.broken_stability;
       else breakage_.add(event);
     }
-    energy_.tally.add(fc.energy);
+    if (energy) energy_.tally.add(*energy);
     f_[c.i] += fc.force_i;
     f_[c.j] -= fc.force_i;
     t_[c.i] += fc.torque_i;
@@ -283,33 +284,8 @@ void Simulation::forces_impl() {
       }
     }
   };
-  // Pairs apart, unbonded and without history have no force and nothing to remember: skipped.
-  const auto needs_law = [&](const Contact& c) {
-    const Vec d = x_[c.j] - x_[c.i];
-    const double rs = r_[c.i] + r_[c.j];
-    return Model::bonded(c.state) || thmc::dot(d, d) < rs * rs || c.active;
-  };
-  if (!THMC_DEM_BATCH || cfg_.kernel == "scalar") {
-    for (Contact& c : contacts_) {
-      if (!needs_law(c)) continue;
-      const thmc::PairKinematics<double> k{x_[c.i], x_[c.j], v_[c.i], v_[c.j], w_[c.i], w_[c.j], r_[c.i], r_[c.j]};
-      const Model::StepResult res = Model::step(params_, c.state, k, dt_, step_);
-      finish(c, res.state, res.forces);
-    }
-  }
-#if THMC_DEM_BATCH
-  else {  // the same contacts in the same order, W at a time (bit for bit the scalar results)
-    Batcher batcher(Batcher::Batch::Spheres{x_.data(), v_.data(), w_.data(), r_.data()}, dt_, step_);
-    const auto sink = [&](const Batcher::Contact& b, const State& next, const Model::Forces& fc, bool) {
-      finish(contacts_[b.tag], next, fc);
-    };
-    for (std::size_t n = 0; n < contacts_.size(); ++n) {
-      const Contact& c = contacts_[n];
-      if (needs_law(c)) batcher.add(params_, c.i, c.j, c.state, n, sink);
-    }
-    batcher.flush(sink);
-  }
-#endif
+  if (cfg_.energy) step_contacts<EnergyModel>(finish);
+  else step_contacts<Model>(finish);
   // Frictionless walls: a normal spring per touching wall, no torque.
   for (Axis& a : axes_) a.force_lo = a.force_hi = a.stiffness_lo = a.stiffness_hi = 0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -344,6 +320,44 @@ void Simulation::forces_impl() {
   }
 }
 
+// Every listed pair that needs the law through law L (Model, or EnergyModel with output.energy).
+template <class Law, class Finish>
+void Simulation::step_contacts(const Finish& finish) {
+  const auto energy_of = [](const typename Law::Forces& f) -> const thmc::EnergyIncrements<double>* {
+    if constexpr (Law::has_energy_budget) return &f.energy;
+    (void)f;
+    return nullptr;
+  };
+  // Pairs apart, unbonded and without history have no force and nothing to remember: skipped.
+  const auto needs_law = [&](const Contact& c) {
+    const Vec d = x_[c.j] - x_[c.i];
+    const double rs = r_[c.i] + r_[c.j];
+    return Model::bonded(c.state) || thmc::dot(d, d) < rs * rs || c.active;
+  };
+  if (!THMC_DEM_BATCH || cfg_.kernel == "scalar") {
+    for (Contact& c : contacts_) {
+      if (!needs_law(c)) continue;
+      const thmc::PairKinematics<double> k{x_[c.i], x_[c.j], v_[c.i], v_[c.j], w_[c.i], w_[c.j], r_[c.i], r_[c.j]};
+      const typename Law::StepResult res = Law::step(params_, c.state, k, dt_, step_);
+      finish(c, res.state, res.forces, energy_of(res.forces));
+    }
+  }
+#if THMC_DEM_BATCH
+  else {  // the same contacts in the same order, W at a time (bit for bit the scalar results)
+    using Pairs = BatcherOf<Law>;
+    Pairs batcher(typename Pairs::Batch::Spheres{x_.data(), v_.data(), w_.data(), r_.data()}, dt_, step_);
+    const auto sink = [&](const typename Pairs::Contact& b, const State& next, const typename Law::Forces& fc, bool) {
+      finish(contacts_[b.tag], next, fc, energy_of(fc));
+    };
+    for (std::size_t n = 0; n < contacts_.size(); ++n) {
+      const Contact& c = contacts_[n];
+      if (needs_law(c)) batcher.add(params_, c.i, c.j, c.state, n, sink);
+    }
+    batcher.flush(sink);
+  }
+#endif
+}
+
 // ---- integration (leapfrog, local damping), walls, time step ----
 
 void Simulation::integrate() {
@@ -352,14 +366,17 @@ void Simulation::integrate() {
   // The energy budget (section 16 of docs/physics.md): the walls' work on the spheres and what the
   // local damping takes, both over the step's centred displacement (v_(n-1/2) + v_(n+1/2)) dt / 2.
   double wall_work = 0, damping_loss = 0;
+  const bool energy = cfg_.energy;
   for (std::size_t k = 0; k < r_.size(); ++k) {
     const Vec fd = damped(f_[k], v_[k], alpha), td = damped(t_[k], w_[k], alpha);
     const Vec v_old = v_[k], w_old = w_[k];
     v_[k] += fd * (dt * inv_m_[k]);
     w_[k] += td * (dt * inv_i_[k]);
-    const Vec v_mid = (v_old + v_[k]) * (0.5 * dt), w_mid = (w_old + w_[k]) * (0.5 * dt);
-    wall_work += thmc::dot(fw_[k], v_mid);
-    damping_loss += thmc::dot(f_[k] - fd, v_mid) + thmc::dot(t_[k] - td, w_mid);
+    if (energy) {
+      const Vec v_mid = (v_old + v_[k]) * (0.5 * dt), w_mid = (w_old + w_[k]) * (0.5 * dt);
+      wall_work += thmc::dot(fw_[k], v_mid);
+      damping_loss += thmc::dot(f_[k] - fd, v_mid) + thmc::dot(t_[k] - td, w_mid);
+    }
     x_[k] += v_[k] * dt;
     const Vec u = x_[k] - x_ref_[k];
     disp2 = std::max(disp2, thmc::dot(u, u));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 #include "dem.hpp"
@@ -500,6 +501,11 @@ double Simulation::stored_energy() const {
 // The energy columns (docs/physics.md section 16): sums since the first row, whose kinetic and
 // stored energy are the origin (what came before, the sample's preparation, is not in them).
 void Simulation::fill_energy(Row& r) {
+  if (!cfg_.energy) {  // output.energy = false: not computed
+    double* first = &r.boundary_work;
+    for (double* v = first; v <= &r.energy_residual; ++v) *v = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
   EnergyBudget& b = energy_;
   const double kinetic = kinetic_energy(), stored = stored_energy();
   if (!b.started) b = EnergyBudget{true, kinetic, stored, 0, 0, thmc::EnergyTally{}};

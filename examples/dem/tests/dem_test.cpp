@@ -468,6 +468,27 @@ void expect_same(const Simulation& a, const Simulation& b) {
   EXPECT_TRUE(a.state_bytes() == b.state_bytes());
 }
 
+// output.energy = false: the law without the energy budget, the same run to the bit (the budget
+// only adds outputs), its energy columns NaN.
+TEST_F(Sample, EnergyBudgetOffRunsTheSamePhysics) {
+  Config on = base();
+  on.salinity = 10;
+  Config off = on;
+  off.energy = false;
+  Simulation a(on), b(off);
+  a.advance(3000);
+  b.advance(3000);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.positions().data(), b.positions().data(), a.size() * sizeof(Vec)));
+  EXPECT_EQ(0, std::memcmp(a.angular_velocities().data(), b.angular_velocities().data(), a.size() * sizeof(Vec)));
+  ASSERT_EQ(a.contacts().size(), b.contacts().size());
+  for (std::size_t k = 0; k < a.contacts().size(); ++k)
+    ASSERT_EQ(0, std::memcmp(&a.contacts()[k].state, &b.contacts()[k].state, sizeof(dem::State))) << k;
+  ASSERT_FALSE(b.rows().empty());
+  EXPECT_TRUE(std::isnan(b.rows().back().energy_residual));
+  EXPECT_TRUE(std::isfinite(a.rows().back().energy_residual));
+}
+
 TEST_F(Sample, RunIsDeterministic) {
   Config c = base();
   c.salinity = 10;
