@@ -45,6 +45,22 @@ if(THMC_SANITIZE)
   target_link_options(thmc_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# A package that only some parts need: found, or the part is skipped with one line, so that a
+# configure with only a compiler and CMake builds and installs the library. THMC_REQUIRE_ALL (the
+# test script sets it) turns a missing package into an error, so that no part is skipped unseen.
+option(THMC_REQUIRE_ALL "Stop the configure when a package that a default part needs is missing" OFF)
+function(thmc_optional_package found_var package part debian)
+  find_package(${package} ${ARGN} QUIET)
+  if(${package}_FOUND)
+    set(${found_var} TRUE PARENT_SCOPE)
+  elseif(THMC_REQUIRE_ALL)
+    message(FATAL_ERROR "thmc: ${part} need ${package} (Debian: ${debian}), which is not found")
+  else()
+    message(STATUS "thmc: ${part} skipped: ${package} not found (Debian: ${debian})")
+    set(${found_var} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+
 if(THMC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

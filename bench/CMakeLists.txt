@@ -1,4 +1,3 @@
-find_package(benchmark REQUIRED)
 
 # -march=native for the benchmarks only (off by default: figures are then for portable x86-64 code).
 option(THMC_BENCH_NATIVE "Build the benchmarks with -march=native" OFF)
@@ -8,15 +7,19 @@ if(THMC_BENCH_NATIVE)
   target_compile_options(thmc_bench_options INTERFACE -march=native)
 endif()
 
-add_executable(thmc_contact_bench contact_bench.cpp batch_bench.cpp)
-target_link_libraries(thmc_contact_bench PRIVATE thmc::thmc thmc_bench_options benchmark::benchmark)
+# The Google Benchmark programs (the instruction counts and accuracy tables below need no package).
+thmc_optional_package(_thmc_have_benchmark benchmark "the Google Benchmark programs" libbenchmark-dev)
+if(_thmc_have_benchmark)
+  add_executable(thmc_contact_bench contact_bench.cpp batch_bench.cpp)
+  target_link_libraries(thmc_contact_bench PRIVATE thmc::thmc thmc_bench_options benchmark::benchmark)
+  add_executable(thmc_physics_bench physics_bench.cpp)
+  target_link_libraries(thmc_physics_bench PRIVATE thmc::thmc thmc_bench_options benchmark::benchmark)
+endif()
 
 add_executable(thmc_accuracy_cost accuracy_cost.cpp)
 target_link_libraries(thmc_accuracy_cost PRIVATE thmc::thmc thmc_bench_options)
 target_include_directories(thmc_accuracy_cost PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-add_executable(thmc_physics_bench physics_bench.cpp)
-target_link_libraries(thmc_physics_bench PRIVATE thmc::thmc thmc_bench_options benchmark::benchmark)
 
 add_executable(thmc_instruction_count instruction_count.cpp)
 target_link_libraries(thmc_instruction_count PRIVATE thmc::thmc thmc_bench_options)

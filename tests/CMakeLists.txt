@@ -1,5 +1,9 @@
-find_package(GTest REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # independent linear algebra for reference checks
+thmc_optional_package(_thmc_have_gtest GTest "the tests" libgtest-dev)
+if(NOT _thmc_have_gtest)
+  return()
+endif()
+# independent linear algebra for reference checks
+thmc_optional_package(_thmc_have_eigen Eigen3 "the Eigen reference tests" libeigen3-dev 3.3 NO_MODULE)
 # The tests that include Eigen (directly or through thmc/eigen.hpp); only these link it.
 set(THMC_EIGEN_TESTS thmc_contact_timestep_eigen_test thmc_math_eigen_test)
 include(GoogleTest)
@@ -11,6 +15,9 @@ foreach(source IN LISTS THMC_TEST_SOURCES)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
   string(REGEX REPLACE "\\.cpp$" "" name ${rel})
   string(REPLACE "/" "_" name "thmc_${name}")
+  if(name IN_LIST THMC_EIGEN_TESTS AND NOT _thmc_have_eigen)
+    continue()
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE thmc::thmc thmc_project_options GTest::gtest_main)
   if(name IN_LIST THMC_EIGEN_TESTS)
@@ -46,6 +53,33 @@ add_test(NAME consumer_add_subdirectory
     --build-generator ${CMAKE_GENERATOR}
     --build-options -DTHMC_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     --test-command thmc_consumer)
+
+# A configure with only a compiler and CMake: every package a part needs hidden from find_package.
+# It must succeed (the parts that need them skipped, one line each), install the library, and a
+# find_package consumer must build against that install.
+if(THMC_INSTALL)
+  set(_bare ${CMAKE_CURRENT_BINARY_DIR}/consumer/bare)
+  set(_hidden)
+  foreach(package GTest Eigen3 benchmark nlohmann_json LAMMPS Python pybind11)
+    list(APPEND _hidden -DCMAKE_DISABLE_FIND_PACKAGE_${package}=ON)
+  endforeach()
+  add_test(NAME consumer_configure_bare
+           COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${_bare}/build -G ${CMAKE_GENERATOR}
+                   -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DTHMC_BUILD_EXAMPLES=ON -DTHMC_BUILD_BENCHMARKS=OFF
+                   -DTHMC_CUDA_CHECK=OFF ${_hidden})
+  set_tests_properties(consumer_configure_bare PROPERTIES FIXTURES_SETUP thmc_bare_configured
+    PASS_REGULAR_EXPRESSION "thmc: the tests skipped: GTest not found .Debian: libgtest-dev.")
+  add_test(NAME consumer_install_bare COMMAND ${CMAKE_COMMAND} --install ${_bare}/build --prefix ${_bare}/prefix)
+  set_tests_properties(consumer_install_bare PROPERTIES FIXTURES_REQUIRED thmc_bare_configured
+                       FIXTURES_SETUP thmc_bare_installed)
+  add_test(NAME consumer_find_package_bare
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+      ${CMAKE_CURRENT_SOURCE_DIR}/consumer/find_package ${_bare}/consumer
+      --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCMAKE_PREFIX_PATH=${_bare}/prefix -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} ${_hidden}
+      --test-command thmc_consumer)
+  set_tests_properties(consumer_find_package_bare PROPERTIES FIXTURES_REQUIRED thmc_bare_installed)
+endif()
 
 # The kernels as CUDA device code: compiled by nvcc when one is found (built, not run; no GPU needed).
 option(THMC_CUDA_CHECK "Compile the device-code check with nvcc when available" ON)

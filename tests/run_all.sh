@@ -9,7 +9,7 @@ cd "$root"
 jobs="${THMC_JOBS:-$(nproc)}"
 
 echo "== C++: Release, -Werror"
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON -DTHMC_REQUIRE_ALL=ON
 cmake --build build/release -j"$jobs"
 ctest --test-dir build/release --output-on-failure -j"$jobs"
 
@@ -28,7 +28,7 @@ if [ -f examples/lammps/CMakeLists.txt ]; then
 fi
 
 echo "== C++: Debug, AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DTHMC_SANITIZE=ON -DTHMC_WERROR=ON \
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DTHMC_SANITIZE=ON -DTHMC_WERROR=ON -DTHMC_REQUIRE_ALL=ON \
       -DTHMC_BUILD_BENCHMARKS=OFF
 cmake --build build/asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

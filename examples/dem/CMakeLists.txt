@@ -1,5 +1,9 @@
 # The reference DEM: a small sphere DEM that uses thmc exactly as a host code does.
-find_package(nlohmann_json 3.9 REQUIRED)  # summary.json (ordered_json: keys in written order)
+# summary.json (ordered_json: keys in written order)
+thmc_optional_package(_thmc_have_json nlohmann_json "the reference DEM" nlohmann-json3-dev 3.9)
+if(NOT _thmc_have_json)
+  return()
+endif()
 add_library(thmc_dem_core STATIC
   src/config.cpp src/physics.cpp src/protocol.cpp src/analysis.cpp src/output.cpp src/size_effect.cpp
   src/environment.cpp)
@@ -32,7 +36,9 @@ add_executable(thmc_dem_calibrate src/calibrate_main.cpp)
 target_link_libraries(thmc_dem_calibrate PRIVATE thmc_dem_calibration thmc_project_options)
 
 if(THMC_BUILD_TESTS)
-  find_package(GTest REQUIRED)
+  thmc_optional_package(_thmc_have_gtest GTest "the reference DEM's tests" libgtest-dev)
+endif()
+if(THMC_BUILD_TESTS AND _thmc_have_gtest)
   include(GoogleTest)
   add_executable(thmc_dem_test tests/dem_test.cpp)
   target_link_libraries(thmc_dem_test PRIVATE thmc_dem_core thmc_project_options GTest::gtest_main
