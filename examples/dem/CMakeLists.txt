@@ -74,7 +74,16 @@ if(THMC_BUILD_TESTS AND _thmc_have_gtest)
   # The command line fails fast, naming the key.
   add_test(NAME thmc_dem_cli_unknown_key COMMAND thmc_dem sample.partcles=10)
   set_tests_properties(thmc_dem_cli_unknown_key PROPERTIES LABELS dem
-                       PASS_REGULAR_EXPRESSION "unknown key 'sample.partcles'")
+                       PASS_REGULAR_EXPRESSION "unknown key 'sample.partcles' .did you mean 'sample.particles'.")
+  add_test(NAME thmc_dem_cli_missing_file COMMAND thmc_dem --config ${CMAKE_CURRENT_BINARY_DIR}/no_such.cfg)
+  set_tests_properties(thmc_dem_cli_missing_file PROPERTIES LABELS dem
+                       PASS_REGULAR_EXPRESSION "cannot read '[^']*no_such.cfg': No such file or directory")
+  # Exit status: 2 for a refused key or value, 3 for a run that numerics.max_steps stopped.
+  add_test(NAME thmc_dem_cli_exit_status
+           COMMAND sh -c "$<TARGET_FILE:thmc_dem> sample.mean_radius=-1e-4 2>/dev/null; test $? -eq 2 || exit 1; \
+$<TARGET_FILE:thmc_dem> sample.particles=12 numerics.max_steps=20 output.progress_interval=0 \
+output.dir=${CMAKE_CURRENT_BINARY_DIR}/exit_status >/dev/null 2>&1; test $? -eq 3")
+  set_tests_properties(thmc_dem_cli_exit_status PROPERTIES LABELS dem)
   add_test(NAME thmc_dem_cli_negative_size COMMAND thmc_dem sample.mean_radius=-1e-4)
   set_tests_properties(thmc_dem_cli_negative_size PROPERTIES LABELS dem
                        PASS_REGULAR_EXPRESSION "key 'sample.mean_radius' = '-1e-4' m: must be > 0")

@@ -12,11 +12,13 @@ out="$root/tests/fuzz/corpus/fuzz_dem_checkpoint"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 scene=(test=ic sample.particles=12 hydrate.saturation=0.2 output.progress_interval=0)
-"$dem" "${scene[@]}" numerics.max_steps=300 output.checkpoint_interval=300 output.dir="$tmp/a" > /dev/null 2>&1
-"$dem" "${scene[@]}" numerics.max_steps=27000 output.checkpoint_interval=27000 output.sample_interval=100000 \
-  output.dir="$tmp/b" > /dev/null 2>&1
-"$dem" --restart "$tmp/b/checkpoint.bin" numerics.max_steps=29000 output.sample_interval=100 \
-  output.checkpoint_interval=29000 output.dir="$tmp/c" > /dev/null 2>&1
+# (each run stops at numerics.max_steps: exit status 3)
+stopped() { "$@" > /dev/null 2>&1 || [ $? -eq 3 ]; }
+stopped "$dem" "${scene[@]}" numerics.max_steps=300 output.checkpoint_interval=300 output.dir="$tmp/a"
+stopped "$dem" "${scene[@]}" numerics.max_steps=27000 output.checkpoint_interval=27000 output.sample_interval=100000 \
+  output.dir="$tmp/b"
+stopped "$dem" --restart "$tmp/b/checkpoint.bin" numerics.max_steps=29000 output.sample_interval=100 \
+  output.checkpoint_interval=29000 output.dir="$tmp/c"
 mkdir -p "$out"
 cp "$tmp/a/checkpoint.bin" "$out/seed_compress_1d.bin"
 cp "$tmp/c/checkpoint.bin" "$out/seed_bonded_load.bin"

@@ -1,5 +1,6 @@
 #include "config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -127,10 +128,31 @@ const std::vector<Key>& keys() {
   return k;
 }
 
+// Edit distance (insertions, deletions, substitutions, transpositions of neighbours) of a and b.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
 const Key& find(const std::string& name, const std::string& origin) {
   for (const Key& k : keys())
     if (name == k.name) return k;
-  throw config_error(origin + ": unknown key '" + name + "' (thmc_dem --help lists the keys)");
+  // The closest key, when it is close (a typo): "did you mean".
+  const Key* best = nullptr;
+  std::size_t distance = 3;
+  for (const Key& k : keys()) {
+    const std::size_t d = edit_distance(name, k.name);
+    if (d < distance) distance = d, best = &k;
+  }
+  const std::string hint = best ? " (did you mean '" + best->name + "'?)" : " (thmc_dem --help lists the keys)";
+  throw config_error(origin + ": unknown key '" + name + "'" + hint);
 }
 
 std::string trim(const std::string& s) {

@@ -11,6 +11,11 @@
 
 #include "dem.hpp"
 
+// Exit codes: the test finished; stopped by numerics.max_steps before the end of the test (a
+// checkpoint to resume from is left); another error (a file that cannot be written, ...); a key or
+// value refused; a checkpoint refused (damaged, of another version or layout).
+enum ExitCode : int { exit_done = 0, exit_error = 1, exit_bad_configuration = 2, exit_stopped = 3, exit_checkpoint_refused = 4 };
+
 int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails the write with EFBIG, reported with the file's name,
   // instead of killing the process.
@@ -24,6 +29,8 @@ int main(int argc, char** argv) {
         std::cout << "usage: thmc_dem [--config FILE] [key=value ...]\n"
                      "       thmc_dem --restart CHECKPOINT [output.key=value ...]\n"
                      "       thmc_dem --analyse RUN_DIR ...   (recompute yield and strength from timeseries.csv)\n"
+                     "exit status: 0 done, 1 error, 2 bad configuration, 3 stopped at numerics.max_steps, "
+                     "4 checkpoint refused\n"
                      "\nkeys (default [unit]):\n"
                   << dem::describe_keys();
         return 0;
@@ -44,19 +51,22 @@ int main(int argc, char** argv) {
       if (!config_file.empty()) throw dem::config_error("command line: --restart takes its scene from the checkpoint");
       dem::Simulation sim = dem::Simulation::resume(restart, assignments);
       sim.run();
-      return 0;
+      return sim.stage() == dem::Stage::done ? exit_done : exit_stopped;
     }
     dem::Config cfg;
     if (!config_file.empty()) dem::apply_text(cfg, dem::read_file(config_file), config_file);
     for (const std::string& a : assignments) dem::apply_assignment(cfg, a, "command line");
     dem::Simulation sim(cfg);
     sim.run();
-    return 0;
+    return sim.stage() == dem::Stage::done ? exit_done : exit_stopped;
+  } catch (const dem::checkpoint_error& e) {
+    std::cerr << "thmc_dem: " << e.what() << "\n";
+    return exit_checkpoint_refused;
   } catch (const dem::config_error& e) {
     std::cerr << "thmc_dem: " << e.what() << "\n";
-    return 2;
+    return exit_bad_configuration;
   } catch (const std::exception& e) {
     std::cerr << "thmc_dem: error: " << e.what() << "\n";
-    return 1;
+    return exit_error;
   }
 }

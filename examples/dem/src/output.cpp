@@ -122,8 +122,9 @@ void write_atomically(const std::string& path, const std::string& data) {
 }
 
 std::string read_file(const std::string& path) {
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw config_error("cannot read '" + path + "'");
+  if (!in) throw config_error("cannot read '" + path + "': " + (errno ? std::strerror(errno) : "open failed"));
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad()) throw config_error("cannot read '" + path + "': read error");

@@ -423,6 +423,8 @@ int wait_dem(pid_t pid) {
   ::waitpid(pid, &status, 0);
   return status;
 }
+// The wait status of a thmc_dem that ran until numerics.max_steps stopped it (exit status 3).
+constexpr int stopped_at_max_steps = 3 << 8;
 
 std::int64_t step_of(const std::string& checkpoint) { return Simulation::resume(checkpoint, {}).step_index(); }
 
@@ -434,7 +436,7 @@ TEST_F(Checkpoints, BinaryStopsAtAFailedCheckpointAndResumesBitIdentically) {
   // a run never interrupted, byte for byte.
   const std::string dir = temp_dir("binary_full");
   const std::int64_t interval = 200, end = start_ + 2400;
-  ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), 0)
+  ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), stopped_at_max_steps)
       << dem::read_file(dir + "/whole.log");
   // The checkpoints the run will write (the same scene text as the binary's: the same sizes); the
   // limit lets the first two through and stops the first one that reaches it.
@@ -466,7 +468,7 @@ TEST_F(Checkpoints, BinaryStopsAtAFailedCheckpointAndResumesBitIdentically) {
   EXPECT_EQ(step, written[fails - 1].first);
   EXPECT_EQ(step_of(file), step);
   EXPECT_FALSE(exists(file + ".tmp"));
-  ASSERT_EQ(wait_dem(start_dem({"--restart", file}, dir + "/resume.log")), 0) << dem::read_file(dir + "/resume.log");
+  ASSERT_EQ(wait_dem(start_dem({"--restart", file}, dir + "/resume.log")), stopped_at_max_steps) << dem::read_file(dir + "/resume.log");
   EXPECT_TRUE(same_bytes(dem::read_file(dir + "/split/timeseries.csv.partial"),
                          dem::read_file(dir + "/whole/timeseries.csv.partial")));
   EXPECT_TRUE(same_bytes(Simulation::resume(file, {}).state_bytes(),
@@ -475,13 +477,13 @@ TEST_F(Checkpoints, BinaryStopsAtAFailedCheckpointAndResumesBitIdentically) {
 }
 
 TEST_F(Checkpoints, BinaryRefusesADamagedCheckpoint) {
-  // Breaks: --restart from a truncated checkpoint. Survives: exit status 2 and the file named.
+  // Breaks: --restart from a truncated checkpoint. Survives: exit status 4 and the file named.
   const std::string dir = temp_dir("binary_damaged");
   const std::string b = good_checkpoint();
   write_bytes(dir + "/checkpoint.bin", b.substr(0, b.size() - 100));
   const int status = wait_dem(start_dem({"--restart", dir + "/checkpoint.bin"}, dir + "/log"));
   const std::string log = dem::read_file(dir + "/log");
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << log;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << log;
   EXPECT_TRUE(contains(log, "thmc_dem: checkpoint '" + dir + "/checkpoint.bin': truncated: ")) << log;
   std::filesystem::remove_all(dir);
 }
@@ -494,7 +496,7 @@ TEST_F(Checkpoints, KilledProcessLeavesALoadableCheckpointAndResumesBitIdentical
   // timeseries.csv.partial and final state, byte for byte, as the run never interrupted.
   const std::string dir = temp_dir("kill");
   const std::int64_t interval = 100, end = start_ + 2000;
-  ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), 0)
+  ASSERT_EQ(wait_dem(start_dem(keys(dir + "/whole", interval, end), dir + "/whole.log")), stopped_at_max_steps)
       << dem::read_file(dir + "/whole.log");
   const std::string out = dir + "/killed", file = out + "/checkpoint.bin", tmp = file + ".tmp";
   // A temporary file left by a kill inside a write is removed before the next start only so that the
@@ -552,7 +554,7 @@ TEST_F(Checkpoints, KilledProcessLeavesALoadableCheckpointAndResumesBitIdentical
   // The run to its end, past a stale temporary file of garbage.
   ASSERT_TRUE(exists(file));
   write_bytes(tmp, std::string(1000, 'x'));
-  ASSERT_EQ(wait_dem(start_dem({"--restart", file}, dir + "/killed.log")), 0) << dem::read_file(dir + "/killed.log");
+  ASSERT_EQ(wait_dem(start_dem({"--restart", file}, dir + "/killed.log")), stopped_at_max_steps) << dem::read_file(dir + "/killed.log");
   EXPECT_FALSE(exists(tmp));
   EXPECT_TRUE(same_bytes(dem::read_file(out + "/timeseries.csv.partial"),
                          dem::read_file(dir + "/whole/timeseries.csv.partial")));
