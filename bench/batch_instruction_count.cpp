@@ -13,22 +13,14 @@
 #include <cstring>
 #include <vector>
 
+#include "energy_variant.hpp"
+
 namespace {
 
 enum class Path { scalar, kernel, aos };
 
-#ifndef THMC_BENCH_ENERGY_BUDGET
-#define THMC_BENCH_ENERGY_BUDGET 0
-#endif
-// thmc_batch_instruction_count_energy: every variant with the energy budget (feature::energy_budget).
-constexpr unsigned kExtra = THMC_BENCH_ENERGY_BUDGET ? thmc::feature::energy_budget : 0u;
-// What a result contributes to the checksum: the force, and the energy when there is one (so
-// that its computation is not dropped as unused).
-template <class Forces>
-double consume(const Forces& f) {
-  if constexpr (THMC_BENCH_ENERGY_BUDGET) return f.force_i.x + f.energy.dissipated() + f.energy.stiffness_change;
-  return f.force_i.x;
-}
+using thmc_bench::consume;
+constexpr unsigned kExtra = thmc_bench::extra_features;
 
 template <unsigned F>
 double run(Path path, int contacts, int steps, double gap, thmc::BondStatus status) {

@@ -12,24 +12,15 @@
 // outside the group get zeros.
 #pragma once
 
-#include "compute.h"
+#include "compute_thmc_per_atom.h"
 
 namespace LAMMPS_NS {
 
-class ComputeThmcEnergyAtom : public Compute {
+class ComputeThmcEnergyAtom : public ComputeThmcPerAtom {
  public:
   ComputeThmcEnergyAtom(class LAMMPS *, int, char **);
-  ~ComputeThmcEnergyAtom() override;
   void init() override;
   void compute_peratom() override;
-  int pack_reverse_comm(int, int, double *) override;
-  void unpack_reverse_comm(int, int *, double *) override;
-  double memory_usage() override;
-
- private:
-  int nmax = 0;
-  double **energy = nullptr;
-  class PairThmc *pair = nullptr;
 };
 
 }  // namespace LAMMPS_NS

@@ -13,24 +13,14 @@
 // group get zeros. Divide by a per-atom volume (e.g. compute voronoi/atom) for a stress.
 #pragma once
 
-#include "compute.h"
+#include "compute_thmc_per_atom.h"
 
 namespace LAMMPS_NS {
 
-class ComputeThmcStressAtom : public Compute {
+class ComputeThmcStressAtom : public ComputeThmcPerAtom {
  public:
   ComputeThmcStressAtom(class LAMMPS *, int, char **);
-  ~ComputeThmcStressAtom() override;
-  void init() override;
   void compute_peratom() override;
-  int pack_reverse_comm(int, int, double *) override;
-  void unpack_reverse_comm(int, int *, double *) override;
-  double memory_usage() override;
-
- private:
-  int nmax = 0;
-  double **stress = nullptr;
-  class PairThmc *pair = nullptr;
 };
 
 }  // namespace LAMMPS_NS

@@ -156,27 +156,20 @@ void PairThmc::compute(int eflag, int vflag) {
 
   if (commit) fix_history->changed();
   if (commit && update_every > 0 && update->ntimestep % update_every == 0) update_bonds();
-  if (vflag_atom) {  // per-atom bond / grain virial, for compute thmc/stress/atom
-    if (atom->nmax > split_vatom_rows) {
-      memory->destroy(split_vatom);
-      split_vatom_rows = atom->nmax;
-      memory->create(split_vatom, split_vatom_rows, split_columns, "pair:thmc_split_vatom");
+  // Per-atom arrays of this step, rows for the local and ghost atoms, zeroed.
+  const auto per_atom = [&](double **&array, int &rows, int columns, const char *name) {
+    if (atom->nmax > rows) {
+      memory->destroy(array);
+      rows = atom->nmax;
+      memory->create(array, rows, columns, name);
     }
     const int nall = atom->nlocal + atom->nghost;
     for (int i = 0; i < nall; i++)
-      for (int k = 0; k < split_columns; k++) split_vatom[i][k] = 0.0;
-  }
-
-  if (energy_on) {  // per-atom energy of this step (compute thmc/energy/atom)
-    if (atom->nmax > energy_atom_rows) {
-      memory->destroy(energy_atom);
-      energy_atom_rows = atom->nmax;
-      memory->create(energy_atom, energy_atom_rows, energy_columns, "pair:thmc_energy_atom");
-    }
-    const int nall = atom->nlocal + atom->nghost;
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < energy_columns; k++) energy_atom[i][k] = 0.0;
-  }
+      for (int k = 0; k < columns; k++) array[i][k] = 0.0;
+  };
+  // the bond / grain virial for compute thmc/stress/atom; the energy for compute thmc/energy/atom
+  if (vflag_atom) per_atom(split_vatom, split_vatom_rows, split_columns, "pair:thmc_split_vatom");
+  if (energy_on) per_atom(energy_atom, energy_atom_rows, energy_columns, "pair:thmc_energy_atom");
 
   // The contact loop: gather a listed pair, step it with the library's kernel, scatter the result.
   StepSums sums;
