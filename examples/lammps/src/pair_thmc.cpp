@@ -210,19 +210,22 @@ void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, Ste
     (void)f;
     return nullptr;
   };
-  if (!batch_kernel) {
+  // Every listed pair (i, j) in the list's order, with its history slot and flag.
+  const auto for_each_listed = [&](auto &&f) {
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
       const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        ContactInput c;
-        if (!gather_contact(i, j, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj], commit, c)) continue;
-        const typename M::StepResult r = M::step(pair_coeffs(type[i], type[j]).contact, c.old, c.kin, step_dt, step);
-        scatter_contact(c, r.state, r.forces, commit, sums, energy_of(r.forces));
-      }
+      for (int jj = 0; jj < numneigh[i]; jj++)
+        f(i, jlist[jj] & NEIGHMASK, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj]);
     }
+  };
+  if (!batch_kernel) {
+    for_each_listed([&](int i, int j, double *slot, int *touch) {
+      ContactInput c;
+      if (!gather_contact(i, j, slot, touch, commit, c)) return;
+      const typename M::StepResult r = M::step(pair_coeffs(type[i], type[j]).contact, c.old, c.kin, step_dt, step);
+      scatter_contact(c, r.state, r.forces, commit, sums, energy_of(r.forces));
+    });
     return;
   }
   // The same pairs in the same order, W at a time: pending[k] is the k-th queued pair of the batch.
@@ -233,20 +236,14 @@ void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, Ste
   const auto sink = [&](const typename Pairs::Contact &b, const State &next, const typename M::Forces &forces, bool) {
     scatter_contact(pending[b.tag], next, forces, commit, sums, energy_of(forces));
   };
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const thmc::ContactParameters<double> &params = pair_coeffs(type[i], type[j]).contact;
-      if (batcher.pending() > 0 && &params != queued_params) batcher.flush(sink);  // one type pair per batch
-      queued_params = &params;
-      const std::size_t k = batcher.pending();
-      if (!gather_contact(i, j, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj], commit, pending[k])) continue;
-      batcher.add(params, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), pending[k].old, k, sink);
-    }
-  }
+  for_each_listed([&](int i, int j, double *slot, int *touch) {
+    const thmc::ContactParameters<double> &params = pair_coeffs(type[i], type[j]).contact;
+    if (batcher.pending() > 0 && &params != queued_params) batcher.flush(sink);  // one type pair per batch
+    queued_params = &params;
+    const std::size_t k = batcher.pending();
+    if (!gather_contact(i, j, slot, touch, commit, pending[k])) return;
+    batcher.add(params, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), pending[k].old, k, sink);
+  });
   batcher.flush(sink);
 }
 
