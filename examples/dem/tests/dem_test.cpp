@@ -318,26 +318,34 @@ class Sample : public ::testing::Test {
  protected:
   // Fast settings: 300 spheres, quicker compaction and loading than the scenes (same physics).
   static Config base() {
+    Config c = settings();
+    c.sample_file = sample_path();
+    return c;
+  }
+  static Config settings() {
     Config c;
     c.particles = 300;
     c.prepare_strain_rate = 200;
     c.log_stress_rate = 3000;
     c.normalisation = "geometric";
     c.progress_interval = 0;
-    c.sample_file = sample_path();
     return c;
   }
-  static std::string sample_path() { return temp_dir_ + "/prepare/sample.bin"; }
-  static void SetUpTestSuite() {
-    temp_dir_ = temp_dir("sample");
-    Config c = base();
-    c.sample_file.clear();
-    c.test = "prepare";
-    c.out = temp_dir_ + "/prepare";
-    Simulation s(c);
-    s.run();
+  // The prepared sample, made on the first call in this process (a skipped test makes none).
+  static std::string sample_path() {
+    if (temp_dir_.empty()) {
+      temp_dir_ = temp_dir("sample");
+      Config c = settings();
+      c.test = "prepare";
+      c.out = temp_dir_ + "/prepare";
+      Simulation s(c);
+      s.run();
+    }
+    return temp_dir_ + "/prepare/sample.bin";
   }
-  static void TearDownTestSuite() { std::filesystem::remove_all(temp_dir_); }
+  static void TearDownTestSuite() {
+    if (!temp_dir_.empty()) std::filesystem::remove_all(temp_dir_);
+  }
   static const Simulation& ic(double salinity, bool hydrate, double final_stress) {
     static std::map<std::string, Simulation> cache;
     const std::string key = std::to_string(salinity) + (hydrate ? "b" : "u") + std::to_string(final_stress);
@@ -369,6 +377,7 @@ class Sample : public ::testing::Test {
 std::string Sample::temp_dir_;
 
 TEST_F(Sample, IsLooseAndBondedAsThePaperSays) {
+  THMC_DEM_PHYSICS_ONLY();
   const Simulation& s = ic(0, true, 2e6);
   ASSERT_EQ(s.stage(), dem::Stage::done);
   EXPECT_GT(s.bonds().size(), s.size());                   // a few bonds per particle
@@ -379,6 +388,7 @@ TEST_F(Sample, IsLooseAndBondedAsThePaperSays) {
 }
 
 TEST_F(Sample, BondedSampleIsStifferThanUnbonded) {
+  THMC_DEM_PHYSICS_ONLY();
   const Simulation& bonded = ic(0, true, 2e6);
   const Simulation& sand = ic(0, false, 2e6);
   // Volumetric strain from p' = 0.3 to 1.8 MPa (below the bonds' yield).
@@ -390,6 +400,7 @@ TEST_F(Sample, BondedSampleIsStifferThanUnbonded) {
 }
 
 TEST_F(Sample, BreakageGrowsWithMeanStress) {
+  THMC_DEM_PHYSICS_ONLY();
   const Simulation& s = ic(10, true, 8e6);
   const double b1 = at_stress(s, 1e6, &dem::Row::breakage), b3 = at_stress(s, 3e6, &dem::Row::breakage),
                b8 = s.rows().back().breakage;
@@ -401,6 +412,7 @@ TEST_F(Sample, BreakageGrowsWithMeanStress) {
 }
 
 TEST_F(Sample, MoreSaltBreaksMoreBondsAtTheSameStress) {
+  THMC_DEM_PHYSICS_ONLY();
   const Simulation& fresh = ic(0, true, 8e6);
   const Simulation& salty = ic(10, true, 8e6);
   for (double p : {3e6, 5e6, 7.5e6})
@@ -427,6 +439,7 @@ void expect_energy_closes(const Simulation& s, double bound) {
 }
 
 TEST_F(Sample, EnergyBalanceClosesOverAnIsotropicCompression) {
+  THMC_DEM_PHYSICS_ONLY();
   const Simulation& s = ic(10, true, 8e6);
   ASSERT_EQ(s.stage(), dem::Stage::done);
   expect_energy_closes(s, 0.005);
@@ -490,6 +503,7 @@ TEST_F(Sample, EnergyBudgetOffRunsTheSamePhysics) {
 }
 
 TEST_F(Sample, RunIsDeterministic) {
+  THMC_DEM_PHYSICS_ONLY();
   Config c = base();
   c.salinity = 10;
   Simulation a(c), b(c);
@@ -501,6 +515,7 @@ TEST_F(Sample, RunIsDeterministic) {
 // numerics.kernel: the batched contact law gives the scalar law's run to the bit (the DEM compiles
 // without floating-point contraction), through the whole IC test at 10 wt% with its bond breakage.
 TEST_F(Sample, BatchAndScalarKernelsGiveTheSameRun) {
+  THMC_DEM_PHYSICS_ONLY();
   const Simulation& batch = ic(10, true, 8e6);
   ASSERT_EQ(batch.config().kernel, "batch");
   Config c = base();
@@ -515,6 +530,7 @@ TEST_F(Sample, BatchAndScalarKernelsGiveTheSameRun) {
 }
 
 TEST_F(Sample, RestartIsBitIdentical) {
+  THMC_DEM_PHYSICS_ONLY();
   // Through the files, as on the command line: a run stopped at a checkpoint and resumed ends
   // exactly where the uninterrupted run ends.
   Config c = base();

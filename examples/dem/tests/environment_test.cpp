@@ -313,23 +313,28 @@ class EnvironmentSample : public ::testing::Test {
     c.log_stress_rate = 3000;
     c.normalisation = "geometric";
     c.progress_interval = 0;
-    c.sample_file = temp_dir_ + "/prepare/sample.bin";
     c.test = "env";
     c.salinity = 3;
     c.env_stress = 2e6;
     c.env_min_steps = 300;
+    c.sample_file = sample_path(c);
     return c;
   }
-  static void SetUpTestSuite() {
-    temp_dir_ = dem_test::temp_dir("environment");
-    Config c = base();
-    c.sample_file.clear();
-    c.test = "prepare";
-    c.out = temp_dir_ + "/prepare";
-    Simulation s(c);
-    s.run();
+  // The prepared sample of these settings, made on the first call in this process (a skipped test
+  // makes none).
+  static std::string sample_path(Config c) {
+    if (temp_dir_.empty()) {
+      temp_dir_ = dem_test::temp_dir("environment");
+      c.test = "prepare";
+      c.out = temp_dir_ + "/prepare";
+      Simulation s(c);
+      s.run();
+    }
+    return temp_dir_ + "/prepare/sample.bin";
   }
-  static void TearDownTestSuite() { std::filesystem::remove_all(temp_dir_); }
+  static void TearDownTestSuite() {
+    if (!temp_dir_.empty()) std::filesystem::remove_all(temp_dir_);
+  }
   // Depressurisation 10 -> 3 MPa at 278 K, 3 wt% in steps of 0.5 MPa under 12 MPa total stress
   // (sigma' = 2 MPa rising to 9 MPa): bonds break by both sides and by L = 0.
   static Config depressurisation() {
@@ -392,6 +397,7 @@ TEST_F(EnvironmentSample, StaysStillWhileItsEnvironmentDoesNotChange) {
 // (about +-0.6 MPa over the sample), the sites below P_eq = 4.668 MPa (278 K, 3 wt%), the lower part,
 // leave the stability field; the upper part stays inside.
 TEST_F(EnvironmentSample, PressureGradientTakesOnlyTheLowSitesOutOfTheField) {
+  THMC_DEM_PHYSICS_ONLY();
   Config c = base();
   c.env_path = "0 278 10e6 3; 1 278 4.8e6 3";
   c.env_step_pressure = 0.4e6;
@@ -426,6 +432,7 @@ TEST_F(EnvironmentSample, PressureGradientTakesOnlyTheLowSitesOutOfTheField) {
 // bottom sees the path first; the fraction of bonds inside the field falls through intermediate values
 // and never rises.
 TEST_F(EnvironmentSample, FrontTakesTheSampleOutOfTheFieldStepByStep) {
+  THMC_DEM_PHYSICS_ONLY();
   Config c = base();
   c.env_path = "0 278 10e6 3; 1 278 4e6 3";
   c.env_step_pressure = 0.5e6;
@@ -456,6 +463,7 @@ void expect_same(const Simulation& a, const Simulation& b) {
 }
 
 TEST_F(EnvironmentSample, DepressurisationUnderTotalStressOnBothKernelsAndThroughARestart) {
+  THMC_DEM_PHYSICS_ONLY();
   const Config c = depressurisation();
   Simulation batch(c);
   ASSERT_EQ(batch.config().kernel, "batch");

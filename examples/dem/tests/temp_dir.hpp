@@ -1,5 +1,6 @@
-// Test helper of the reference DEM's tests: a fresh directory of this process (ctest runs the
-// tests in parallel processes, so the process id keeps their directories apart).
+// Test helpers of the reference DEM's tests: a fresh directory of this process (ctest runs the
+// tests in parallel processes, so the process id keeps their directories apart), and the skip of a
+// whole-sample physics test in a sanitizer build.
 #pragma once
 
 #include <filesystem>
@@ -17,4 +18,21 @@ inline std::string temp_dir(const std::string& name) {
   return d.string();
 }
 
+// A build with AddressSanitizer (g++ defines __SANITIZE_ADDRESS__) runs the DEM 60 to 200 times
+// slower than the Release build. The sample tests whose code paths other sample tests walk too
+// (both kernels, the energy budget, the environment path, checkpoints) check physics, which the
+// Release build checks; under the sanitizers they are skipped, visibly.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool sanitized_build = true;
+#else
+inline constexpr bool sanitized_build = false;
+#endif
+
 }  // namespace dem_test
+
+#define THMC_DEM_PHYSICS_ONLY()                                                                      \
+  do {                                                                                              \
+    if (dem_test::sanitized_build)                                                                  \
+      GTEST_SKIP() << "physics of a whole sample: checked in the Release build, not repeated under " \
+                      "the sanitizers";                                                            \
+  } while (0)
