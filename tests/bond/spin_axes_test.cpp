@@ -24,17 +24,19 @@ using OnStep = thmc::ContactModel<double, thmc::feature::full | thmc::feature::o
 constexpr double pi = 3.14159265358979323846;
 
 enum class Axis { own, normal, oblique };
-enum class Perturbation { rolling, lateral, twist, stretch };
+enum class Perturbation { rolling, lateral, twist, stretch, none };
 const char* name(Axis a) { return a == Axis::own ? "own axis" : a == Axis::normal ? "normal" : "oblique"; }
 const char* name(Perturbation p) {
   return p == Perturbation::rolling ? "rolling" : p == Perturbation::lateral ? "lateral"
                                                 : p == Perturbation::twist   ? "twist"
-                                                                             : "stretch";
+                                                : p == Perturbation::stretch ? "stretch"
+                                                                             : "none";
 }
 
 struct SpinRun {
   double early = 0, late = 0;  // largest |E - E_0| / E_perturbation over the first and second half
   double angle = 0;            // rad turned
+  double shear_early = 0, shear_late = 0;  // largest |bond shear force| (N) over each half
   bool intact = true;
   double growth_per_radian() const { return early > 0 ? std::log(std::max(late, 1e-300) / early) / (angle / 2) : 0; }
 };
@@ -66,6 +68,7 @@ SpinRun spin(double omega, double step_fraction, double total_angle, Axis axis_k
     case Perturbation::twist: wa += V{100, 0, 0}, wb -= V{100, 0, 0}, perturbation_energy = inertia * 1e4; break;
     case Perturbation::lateral: va -= V{0, 0.01, 0}, vb += V{0, 0.01, 0}, perturbation_energy = mass * 1e-4; break;
     case Perturbation::stretch: va -= V{0.01, 0, 0}, vb += V{0.01, 0, 0}, perturbation_energy = mass * 1e-4; break;
+    case Perturbation::none: perturbation_energy = mass * 1e-4; break;  // errors on the lateral scale
   }
   auto energy = [&](const V& a, const V& b, const V& p, const V& q) {
     return 0.5 * mass * (dot(a, a) + dot(b, b)) + 0.5 * inertia * (dot(p, p) + dot(q, q)) +
@@ -101,6 +104,8 @@ SpinRun spin(double omega, double step_fraction, double total_angle, Axis axis_k
     if (n == 0) e0 = e;
     const double error = std::fabs(e - e0) / perturbation_energy;
     (2 * n < steps ? out.early : out.late) = std::max(2 * n < steps ? out.early : out.late, error);
+    double& shear = 2 * n < steps ? out.shear_early : out.shear_late;
+    shear = std::max(shear, std::sqrt(dot(s.bond_shear_force, s.bond_shear_force)));
     xa += va * dt;
     xb += vb * dt;
     out.angle = omega * dt * double(n + 1);
@@ -143,6 +148,30 @@ TEST(SpinAxes, NoGrowthPerRadianUnderLeapfrog) {
         }
     }
   std::printf("largest growth: %.2g per radian\n", worst);
+}
+
+// The spinning pair by itself, unperturbed (on demand, THMC_SPIN_SWEEP=1): started as a rigid
+// rotation about an axis with a component normal to the bond, it swings in the bond's stiffest mode
+// (its shear spring must give the centripetal force), with an energy error some 100 times that of
+// the perturbations above. Over 3e4 rad at 1e5 rad/s that swing is steady up to 0.7 of the critical
+// step and grows from 0.8 (docs/physics.md section 11, "The spin's own margin"); at 3e4 rad/s it
+// is steady up to 0.9.
+TEST(SpinAxes, UnperturbedFastSpinIsSteadyUpToSevenTenthsOfTheCriticalStep) {
+  if (!sweep()) GTEST_SKIP() << "on demand: THMC_SPIN_SWEEP=1 (some 2e7 steps)";
+  for (double omega : {3e4, 1e5})
+    for (Axis a : {Axis::normal, Axis::oblique})
+      for (double fraction : {0.5, 0.7, 0.8, 0.9}) {
+        const SpinRun s = spin<HalfStep>(omega, fraction, 3e4, a, Perturbation::none, false);
+        std::printf("unperturbed %-7s %.0e rad/s %.1f dt_c %6.0f rad: |dE| / (m 1e-4 m^2/s^2) early %.3g late %.3g; "
+                    "largest |F_s| early %.3g N late %.3g N%s\n",
+                    name(a), omega, fraction, s.angle, s.early, s.late, s.shear_early, s.shear_late,
+                    s.intact ? "" : ", BROKEN");
+        EXPECT_TRUE(s.intact) << name(a) << " " << omega << " " << fraction;
+        if (fraction <= 0.7 || omega < 1e5) {
+          EXPECT_LE(s.late, 1.05 * s.early) << name(a) << " " << omega << " " << fraction;
+          EXPECT_LE(s.shear_late, 1.05 * s.shear_early) << name(a) << " " << omega << " " << fraction;
+        }
+      }
 }
 
 // The two host conventions at their bounds: a half-step host at 0.99 of pair_critical_time_step
