@@ -29,6 +29,19 @@ import numpy as np
 import thmc
 
 ALLOWED = (ValueError, TypeError)  # thmc.InvalidArgument is a ValueError
+
+KINEMATICS_FIELDS = ("position_i", "position_j", "radius_i", "radius_j", "velocity_i", "velocity_j",
+                     "angular_velocity_i", "angular_velocity_j")
+
+
+def pack_unchecked(vals):
+    """make_kinematics' packing without its checks: kinematics the step itself must refuse."""
+    arrays = {n: np.asarray(v, dtype=float) for n, v in zip(KINEMATICS_FIELDS, vals)}
+    shape = np.broadcast_shapes(*(a.shape if n.startswith("radius") else a.shape[:-1] for n, a in arrays.items()))
+    out = np.empty(shape, dtype=thmc.kinematics_dtype)
+    for n, a in arrays.items():
+        out[n] = np.broadcast_to(a, shape if n.startswith("radius") else shape + (3,))
+    return out
 MODERATE_MAX, MODERATE_MIN = 1e50, 1e-100
 
 # name -> (low, high) of the plausible range of each positional argument
@@ -360,7 +373,10 @@ class Harness:
                 vals[i].flat[g.rng.integers(vals[i].size)] = g.special()
         if g.rng.random() < 0.2:
             vals = [g.view(v) for v in vals]
-        return thmc.make_kinematics(*vals)
+        try:
+            return thmc.make_kinematics(*vals)
+        except ALLOWED:  # refused at packing (a special value): packed unchecked, for the step to refuse
+            return pack_unchecked(vals)
 
     def law_case(self, g):
         model = MODELS[g.rng.integers(3)] if g.rng.random() < 0.95 else MODELS[g.rng.integers(len(MODELS))]

@@ -159,13 +159,25 @@ def test_contact_law_input_errors():
     with pytest.raises(thmc.InvalidArgument, match="dt = -1e-08"):
         thmc.step(params, state, kin, -1e-8)
     thmc.step(params, state, kin, 0.0)  # dt = 0: an initial evaluation (nothing advances)
-    with pytest.raises(thmc.InvalidArgument, match="kinematics.radius_j = -1e-04|kinematics.radius_j = -0.0001"):
-        thmc.step(params, state, thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, -1e-4), 1e-8)
+    # make_kinematics refuses what the step would refuse; a kinematics array edited afterwards is
+    # refused by the step itself.
+    with pytest.raises(thmc.InvalidArgument, match="kinematics.radius_j = -1e-04"):
+        thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, -1e-4)
+    with pytest.raises(thmc.InvalidArgument, match="kinematics.velocity_i = nan") as err:
+        thmc.make_kinematics(np.zeros((2, 3)), [0, 0, 2e-4], 1e-4, 1e-4, velocity_i=[[0, 0, 0], [nan, 0, 0]])
+    assert err.value.index == (1,)
+    edited = kin.copy()
+    edited["radius_j"] = -1e-4
+    with pytest.raises(thmc.InvalidArgument, match="kinematics.radius_j = -1e-04"):
+        thmc.step(params, state, edited, 1e-8)
+    with pytest.raises(thmc.InvalidArgument, match="kinematics.radius_j = -1e-04"):
+        thmc.validate_kinematics(edited)
     with pytest.raises(thmc.InvalidArgument, match="centre distance"):
         thmc.step(params, state, thmc.make_kinematics([0, 0, 0], [0, 0, 0], 1e-4, 1e-4), 1e-8)
+    edited = kin.copy()
+    edited["velocity_i"] = [nan, 0, 0]
     with pytest.raises(thmc.InvalidArgument, match="kinematics.velocity_i = nan"):
-        thmc.step(params, state, thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, 1e-4, velocity_i=[nan, 0, 0]),
-                  1e-8)
+        thmc.step(params, state, edited, 1e-8)
     bad = state.copy()
     bad["bond_shear_force"] = [0.0, nan, 0.0]
     with pytest.raises(thmc.InvalidArgument, match="state.bond_shear_force = nan"):
@@ -179,7 +191,11 @@ def test_contact_law_input_errors():
     with pytest.raises(thmc.InvalidArgument, match="particle.friction"):
         thmc.step(broken_params, state, kin, 1e-8)
     states = thmc.contact_state("full", 3)
-    kins = thmc.make_kinematics(np.zeros((3, 3)), [[0, 0, 2e-4], [0, 0, 2e-4], [0, 0, 0]], 1e-4, 1e-4)
+    with pytest.raises(thmc.InvalidArgument, match="centre distance") as err:
+        thmc.make_kinematics(np.zeros((3, 3)), [[0, 0, 2e-4], [0, 0, 2e-4], [0, 0, 0]], 1e-4, 1e-4)
+    assert err.value.index == (2,)
+    kins = thmc.make_kinematics(np.zeros((3, 3)), [0, 0, 2e-4], 1e-4, 1e-4)
+    kins[2]["position_j"] = 0.0
     with pytest.raises(thmc.InvalidArgument) as err:
         thmc.step_batch(params, states, kins, 1e-8)
     assert err.value.index == (2,)

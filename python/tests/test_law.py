@@ -218,6 +218,39 @@ def test_batch_step_equals_single_steps():
         states = new
 
 
+def same_fields(a, b):
+    """Bit-equal in every field (the dtype's padding bytes carry no state and are not compared)."""
+    for name in a.dtype.names:
+        x, y = a[name], b[name]
+        if not (same_fields(x, y) if x.dtype.names else x.tobytes() == y.tobytes()):
+            return False
+    return True
+
+
+def test_batch_step_in_place_equals_the_pure_step():
+    rng = np.random.default_rng(7)
+    n = 40
+    r1, r2, gap, k = random_contacts(n, rng)
+    pure = thmc.create_bond(thmc.contact_state("full", n), thmc.bond_properties(r1, r2, gap, H))
+    in_place = pure.copy()
+    for step_index in range(5):
+        forces, pure = thmc.step_batch(PARAMS, pure, k, 1e-8, step_index)
+        forces_ip, returned = thmc.step_batch(PARAMS, in_place, k, 1e-8, step_index, out=in_place)
+        assert returned is in_place
+        assert same_fields(in_place, pure)
+        for a, b in zip(forces, forces_ip):
+            np.testing.assert_array_equal(a, b)
+    other = np.empty_like(in_place)
+    thmc.step_batch(PARAMS, in_place, k, 1e-8, out=other)  # into another array: the input is untouched
+    assert same_fields(in_place, pure)
+    with pytest.raises(ValueError, match="out must have the broadcast shape"):
+        thmc.step_batch(PARAMS, in_place, k, 1e-8, out=in_place[:3])
+    with pytest.raises(TypeError, match="out must have dtype"):
+        thmc.step_batch(PARAMS, in_place, k, 1e-8, out=thmc.contact_state("particle_only", n))
+    with pytest.raises(ValueError, match="C-contiguous"):
+        thmc.step_batch(PARAMS, in_place[::2], k[::2], 1e-8, out=thmc.contact_state("full", 2 * n)[::4])
+
+
 def test_batch_step_broadcasts_states_and_kinematics():
     k = pair(1e-4, 1e-4, 2e-4 - 1e-6)
     states = thmc.contact_state("particle_only", (2, 3))

@@ -55,6 +55,8 @@ def test_stub_signatures_match_the_runtime():
     for node in stub_tree().body:
         if isinstance(node, ast.FunctionDef) and hasattr(thmc, node.name):
             stub_args = [a.arg for a in node.args.args]
+            if node.args.kwonlyargs:  # keyword-only: after a bare '*', as pybind11 prints them
+                stub_args += ["*"] + [a.arg for a in node.args.kwonlyargs]
             assert stub_args == runtime_parameters(getattr(thmc, node.name)), node.name
 
 

@@ -107,6 +107,18 @@ struct Model {
 
   static py::array new_states(const std::vector<ssize>& shape) { return py::array(dtype(), shape); }
 
+  static py::array checked_out(py::handle obj, const std::vector<ssize>& shape) {
+    if (!py::isinstance<py::array>(obj)) throw py::type_error("thmc: out must be a numpy array of the state dtype");
+    py::array a = py::reinterpret_borrow<py::array>(obj);
+    if (!a.dtype().equal(dtype()))
+      throw py::type_error(std::string("thmc: out must have dtype thmc.state_dtype('") + name + "')");
+    if (std::vector<ssize>(a.shape(), a.shape() + a.ndim()) != shape)
+      throw py::value_error("thmc: out must have the broadcast shape of states and kinematics");
+    if (!(a.flags() & py::array::c_style) || !a.writeable())
+      throw py::value_error("thmc: out must be C-contiguous and writeable");
+    return a;
+  }
+
   /// Value-initialised states (a new, unbonded contact).
   static py::array fresh(const std::vector<ssize>& shape) {
     py::array out = new_states(shape);
@@ -116,11 +128,15 @@ struct Model {
     return out;
   }
 
-  static py::tuple step(const Params& params, py::array states, py::array kin, double dt, std::int64_t step_index) {
+  /// out: None (new states) or a C-contiguous, writeable array of the state dtype and the
+  /// broadcast shape, written in place; it may be `states` itself (each element is read before it
+  /// is written).
+  static py::tuple step(const Params& params, py::array states, py::array kin, double dt, std::int64_t step_index,
+                        py::handle out_states = py::none()) {
     thmc::validate(params);
     thmc::validate_time_step(dt);
     const Broadcast<2> b({std::move(states), std::move(kin)}, {"state", "kinematics"});
-    py::array out = new_states(b.shape());
+    py::array out = out_states.is_none() ? new_states(b.shape()) : checked_out(out_states, b.shape());
     char* o = static_cast<char*>(out.mutable_data());
     std::array<py::array_t<double>, 4> forces;
     std::array<double*, 4> f{};
@@ -466,6 +482,21 @@ void init_law(py::module_& m) {
           .c_str(),
       py::arg("model") = "full", py::arg("shape") = py::tuple());
 
+  m.def(
+      "validate_kinematics",
+      [](py::object kinematics) {
+        const Broadcast<1> b({kinematics_array(kinematics)}, {"kinematics"});
+        b.run([](ssize, const std::array<const char*, 1>& p) {
+          Kinematics k;
+          std::memcpy(&k, p[0], sizeof k);
+          thmc::validate(k);
+        });
+      },
+      "Checks every element of a kinematics array (finite positions [m], velocities [m/s] and angular "
+      "velocities [rad/s], positive radii [m]); raises thmc.InvalidArgument naming the field, its value "
+      "and the element's index.",
+      py::arg("kinematics"));
+
   // ---- the step ----
   m.def(
       "step",
@@ -494,16 +525,20 @@ void init_law(py::module_& m) {
       py::arg("params"), py::arg("state"), py::arg("kinematics"), py::arg("dt"), py::arg("step_index") = 0);
   m.def(
       "step_batch",
-      [](const Params& params, py::object states, py::object kinematics, double dt, std::int64_t step_index) {
+      [](const Params& params, py::object states, py::object kinematics, double dt, std::int64_t step_index,
+         py::object out) {
         return with_state_model(states, [&](auto mo, py::array s) {
           using Mo = decltype(mo);
-          return Mo::step(params, s, structured(kinematics, "kinematics"), dt, step_index);
+          return Mo::step(params, s, structured(kinematics, "kinematics"), dt, step_index, out);
         });
       },
       "The step (eqs. 1-9, Table 2) over arrays of contacts: states (thmc.state_dtype(model)) and kinematics "
       "(thmc.kinematics_dtype) broadcast together, loop in C++; dt [s] >= 0. Returns (thmc.ContactForces of "
-      "(..., 3) arrays [N, N m], new states). Pure: the inputs are not modified.",
-      py::arg("params"), py::arg("states"), py::arg("kinematics"), py::arg("dt"), py::arg("step_index") = 0);
+      "(..., 3) arrays [N, N m], new states). Pure unless out is given: out (a C-contiguous array of the "
+      "state dtype and the broadcast shape, `states` itself included) receives the new states in place "
+      "and is returned as them, so a loop allocates no state arrays.",
+      py::arg("params"), py::arg("states"), py::arg("kinematics"), py::arg("dt"), py::arg("step_index") = 0,
+      py::kw_only(), py::arg("out") = py::none());
   m.def(
       "create_bond",
       [](py::object states, py::object properties, py::object youngs_modulus) {

@@ -25,8 +25,9 @@ def make_kinematics(position_i, position_j, radius_i, radius_j, velocity_i=0.0, 
     position_i, position_j [m], velocity_i, velocity_j [m/s], angular_velocity_i,
     angular_velocity_j [rad/s]: arrays of shape (..., 3) (a scalar 0 means the zero vector);
     radius_i, radius_j [m]: arrays of shape (...). All broadcast together; the result has the
-    broadcast shape (0-d for one contact). Pure data packing: nothing is validated here, the
-    step validates every element.
+    broadcast shape (0-d for one contact). Every element is checked (thmc.validate_kinematics):
+    a negative radius or a non-finite value raises thmc.InvalidArgument naming the field, its
+    value and the element's index.
     """
     vectors = {}
     for name, value in zip(_VECTOR_FIELDS, (position_i, position_j, velocity_i, velocity_j,
@@ -44,6 +45,7 @@ def make_kinematics(position_i, position_j, radius_i, radius_j, velocity_i=0.0, 
         out[name] = _np.broadcast_to(v, shape + (3,))
     for name, r in radii.items():
         out[name] = _np.broadcast_to(r, shape)
+    validate_kinematics(out)  # noqa: F405
     return out
 
 

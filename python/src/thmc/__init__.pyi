@@ -330,7 +330,9 @@ kinematics_dtype: np.dtype
 def make_kinematics(position_i: _Array, position_j: _Array, radius_i: _Array, radius_j: _Array,
                     velocity_i: _Array = 0.0, velocity_j: _Array = 0.0, angular_velocity_i: _Array = 0.0,
                     angular_velocity_j: _Array = 0.0) -> np.ndarray:
-    """Structured array of kinematics_dtype; vectors (..., 3) [m, m/s, rad/s], radii [m]."""
+    """Structured array of kinematics_dtype; vectors (..., 3) [m, m/s, rad/s], radii [m]; checked."""
+def validate_kinematics(kinematics: Any) -> None:
+    """Raises InvalidArgument naming the field, value and index of the first invalid element."""
 def state_dtype(model: str = "full") -> np.dtype:
     """Structured dtype of a model's per-contact state ('full', 'particle_only', 'all')."""
 def contact_state(model: str = "full", shape: Union[int, Tuple[int, ...], None] = ()) -> np.ndarray:
@@ -339,8 +341,8 @@ def step(params: ContactParameters, state: Any, kinematics: Any, dt: float,
          step_index: int = 0) -> Tuple[ContactForces, Any]:
     """One pure step of one contact: (forces, new_state); dt [s]."""
 def step_batch(params: ContactParameters, states: np.ndarray, kinematics: np.ndarray, dt: float,
-               step_index: int = 0) -> Tuple[ContactForces, np.ndarray]:
-    """The pure step over arrays of contacts."""
+               step_index: int = 0, *, out: Optional[np.ndarray] = None) -> Tuple[ContactForces, np.ndarray]:
+    """The step over arrays of contacts; pure, or writing the new states into out (states itself allowed)."""
 def create_bond(states: Any, properties: BondProperties, youngs_modulus: _Array = 0.0) -> np.ndarray:
     """States with an intact bond (models 'full', 'all')."""
 def update_environment(states: Any, hydrate: HydrateProperties) -> np.ndarray:
