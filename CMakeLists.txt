@@ -88,4 +88,11 @@ if(THMC_INSTALL)
     COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
   install(FILES ${PROJECT_BINARY_DIR}/thmcConfig.cmake ${PROJECT_BINARY_DIR}/thmcConfigVersion.cmake
     DESTINATION ${THMC_CMAKE_DIR})
+  # pkg-config (arch-independent, share/pkgconfig), relocatable through ${pcfiledir}.
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
+    message(FATAL_ERROR "thmc: the pkg-config file needs relative CMAKE_INSTALL_INCLUDEDIR and CMAKE_INSTALL_DATADIR")
+  endif()
+  file(RELATIVE_PATH THMC_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_DATADIR}/pkgconfig /prefix)
+  configure_file(cmake/thmc.pc.in ${PROJECT_BINARY_DIR}/thmc.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/thmc.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 endif()

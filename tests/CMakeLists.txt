@@ -79,6 +79,17 @@ if(THMC_INSTALL)
       --build-options -DCMAKE_PREFIX_PATH=${_bare}/prefix -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} ${_hidden}
       --test-command thmc_consumer)
   set_tests_properties(consumer_find_package_bare PROPERTIES FIXTURES_REQUIRED thmc_bare_installed)
+  # The same install through its pkg-config file: compiled with the flags pkg-config gives, and run.
+  find_program(THMC_PKG_CONFIG NAMES pkg-config pkgconf)
+  if(THMC_PKG_CONFIG)
+    add_test(NAME consumer_pkg_config_bare
+      COMMAND ${CMAKE_COMMAND} -DPKG_CONFIG=${THMC_PKG_CONFIG} -DPREFIX=${_bare}/prefix
+              -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cpp
+              -DOUT=${_bare}/pkg_config_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/pkg_config.cmake)
+    set_tests_properties(consumer_pkg_config_bare PROPERTIES FIXTURES_REQUIRED thmc_bare_installed)
+  else()
+    message(STATUS "thmc: consumer_pkg_config_bare skipped: pkg-config not found (Debian: pkgconf)")
+  endif()
 endif()
 
 # The kernels as CUDA device code: compiled by nvcc when one is found (built, not run; no GPU needed).

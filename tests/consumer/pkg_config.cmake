@@ -1,0 +1,23 @@
+# A consumer through pkg-config: the installed thmc.pc gives the compile flags of consumer.cpp,
+# which is then run. Arguments: PKG_CONFIG, PREFIX (the install), CXX, SOURCE, OUT.
+set(ENV{PKG_CONFIG_PATH} "${PREFIX}/share/pkgconfig")
+foreach(query --cflags --modversion --variable=no_fp_contract)
+  execute_process(COMMAND ${PKG_CONFIG} ${query} thmc OUTPUT_VARIABLE out OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "pkg-config ${query} thmc failed (PKG_CONFIG_PATH=$ENV{PKG_CONFIG_PATH})")
+  endif()
+  message(STATUS "pkg-config ${query} thmc: ${out}")
+  string(MAKE_C_IDENTIFIER "${query}" key)
+  set(${key} "${out}")
+endforeach()
+separate_arguments(cflags UNIX_COMMAND "${__cflags}")
+separate_arguments(no_fp_contract UNIX_COMMAND "${__variable_no_fp_contract}")
+execute_process(COMMAND ${CXX} -std=c++17 ${cflags} ${no_fp_contract} ${SOURCE} -o ${OUT} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "compiling ${SOURCE} with the flags of thmc.pc failed")
+endif()
+execute_process(COMMAND ${OUT} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${OUT} exited with ${rc}")
+endif()
