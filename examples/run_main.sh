@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job: sets up (Debian packages), builds the reference DEM (Release, build/release), runs
+# The main job: sets up (the Debian packages it needs: a compiler, CMake, nlohmann-json, numpy and
+# matplotlib for the plots), builds the reference DEM (Release, build/release), runs
 # the default scene -- isotropic compression of a ~1,500-sphere hydrate-bonded sample at 0, 3, 6 and
 # 10 wt% NaCl, for both readings of the stability distance L -- prints the structural-yield table
 # against the paper's 8.39 / 7.30 / 4.46 / 2.30 MPa and writes the plots.
@@ -11,7 +12,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
-.ci/install-deps
+.ci/install-packages g++ cmake make nlohmann-json3-dev python3-numpy python3-matplotlib
 jobs="${THMC_JOBS:-$(nproc)}"
 out="${THMC_DEM_OUT:-build/dem_main}"
 particles="${THMC_DEM_PARTICLES:-1500}"
@@ -19,7 +20,8 @@ normalisations="${THMC_DEM_NORMALISATIONS:-geometric published}"
 build="${THMC_DEM_BUILD:-build/release}"
 
 echo "== build (Release, $build)"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON > /dev/null
+# (the parts whose packages are missing here, the tests and benchmarks, are skipped, one line each)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON | grep "skipped" || true
 cmake --build "$build" --target thmc_dem -j"$jobs"
 dem="$build/examples/dem/thmc_dem"
 scene=examples/dem/scenes/ic.cfg

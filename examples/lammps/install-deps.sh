@@ -17,15 +17,7 @@ sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
 
 # ---- 1. Debian packages (only those missing) ------------------------------------------------------
 packages=(lammps liblammps-dev openmpi-bin libopenmpi-dev dpkg-dev xz-utils g++ cmake make libgtest-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "install-deps (lammps): installing ${missing[*]}"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+"$root/.ci/install-packages" "${packages[@]}"
 
 # ---- 2. the matching source package's headers -----------------------------------------------------
 version=$(dpkg-query -W -f='${source:Version}' liblammps-dev)

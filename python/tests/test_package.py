@@ -155,3 +155,29 @@ def test_readme_examples_run(tmp_path, monkeypatch):
     namespace = {}
     for block in blocks:
         exec(compile(block, str(readme), "exec"), namespace)  # noqa: S102
+
+
+def runtime_types(function):
+    """Parameter name -> type of a pybind11 function, from its signature line."""
+    first = function.__doc__.splitlines()[0]
+    inside = first[first.index("(") + 1:first.rindex(") ->")]
+    parts = [part.strip() for part in re.split(r",\s*(?![^\[\(]*[\]\)])", inside) if ":" in part]
+    return {p.split(":")[0].strip(): p.split(":", 1)[1].split("=")[0].strip() for p in parts}
+
+
+def test_help_names_the_argument_types():
+    # Every argument the stub types as an array (_Array) reads numpy.typing.ArrayLike in help(), not
+    # object; and no binding leaves a numeric argument untyped.
+    checked = 0
+    for node in stub_tree().body:
+        if not (isinstance(node, ast.FunctionDef) and hasattr(thmc, node.name)):
+            continue
+        function = getattr(thmc, node.name)
+        if inspect.isfunction(function):
+            continue
+        types = runtime_types(function)
+        for a in node.args.args + node.args.kwonlyargs:
+            if isinstance(a.annotation, ast.Name) and a.annotation.id == "_Array":
+                assert types[a.arg] == "numpy.typing.ArrayLike", (node.name, a.arg, types[a.arg])
+                checked += 1
+    assert checked > 50

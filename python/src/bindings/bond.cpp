@@ -58,7 +58,7 @@ thmc::BondParameters<double> parse_bond_parameters(py::handle obj) {
 }
 
 /// Every (r1, r2, gap) broadcast and flattened into pairs.
-std::vector<thmc::ParticlePair<double>> particle_pairs(py::object r1, py::object r2, py::object gap) {
+std::vector<thmc::ParticlePair<double>> particle_pairs(ArrayLike r1, ArrayLike r2, ArrayLike gap) {
   const Broadcast<3> b = broadcast_reals<3>({r1, r2, gap}, A3{"r1", "r2", "gap"});
   std::vector<thmc::ParticlePair<double>> pairs(static_cast<std::size_t>(b.size()));
   b.run([&](ssize i, const std::array<const char*, 3>& p) {
@@ -73,7 +73,7 @@ void init_bond(py::module_& m) {
   // ---- geometry (eqs. 10-13) ----
   m.def(
       "bond_radius",
-      [](py::object r1, py::object r2, py::object lam) {
+      [](ArrayLike r1, ArrayLike r2, ArrayLike lam) {
         return map_reals<3>({r1, r2, lam}, A3{"r1", "r2", "lam"},
                             [](const Arr3& x) { return thmc::bond_radius(x[0], x[1], x[2]); });
       },
@@ -81,7 +81,7 @@ void init_bond(py::module_& m) {
       py::arg("r1"), py::arg("r2"), py::arg("lam"));
   m.def(
       "bond_width",
-      [](py::object r1, py::object r2, py::object lam) {
+      [](ArrayLike r1, ArrayLike r2, ArrayLike lam) {
         return map_reals<3>({r1, r2, lam}, A3{"r1", "r2", "lam"},
                             [](const Arr3& x) { return thmc::bond_width(x[0], x[1], x[2]); });
       },
@@ -89,7 +89,7 @@ void init_bond(py::module_& m) {
       py::arg("lam"));
   m.def(
       "cap_height",
-      [](py::object r, py::object bond_radius) {
+      [](ArrayLike r, ArrayLike bond_radius) {
         return map_reals<2>({r, bond_radius}, A2{"r", "bond_radius"},
                             [](const Arr2& x) { return thmc::cap_height(x[0], x[1]); });
       },
@@ -99,7 +99,7 @@ void init_bond(py::module_& m) {
       py::arg("r"), py::arg("bond_radius"));
   m.def(
       "lens_cap_height",
-      [](py::object r_own, py::object r_other, py::object gap) {
+      [](ArrayLike r_own, ArrayLike r_other, ArrayLike gap) {
         return map_reals<3>({r_own, r_other, gap}, A3{"r_own", "r_other", "gap"},
                             [](const Arr3& x) { return thmc::lens_cap_height(x[0], x[1], x[2]); });
       },
@@ -110,7 +110,7 @@ void init_bond(py::module_& m) {
       py::arg("r_own"), py::arg("r_other"), py::arg("gap"));
   m.def(
       "equivalent_diameter",
-      [](py::object r1, py::object r2) {
+      [](ArrayLike r1, ArrayLike r2) {
         return map_reals<2>({r1, r2}, A2{"r1", "r2"},
                             [](const Arr2& x) { return thmc::equivalent_diameter(x[0], x[1]); });
       },
@@ -119,7 +119,7 @@ void init_bond(py::module_& m) {
       py::arg("r1"), py::arg("r2"));
   m.def(
       "slenderness",
-      [](py::object gap, py::object bond_width) {
+      [](ArrayLike gap, ArrayLike bond_width) {
         return map_reals<2>({gap, bond_width}, A2{"gap", "bond_width"},
                             [](const Arr2& x) { return thmc::slenderness(x[0], x[1]); });
       },
@@ -127,7 +127,7 @@ void init_bond(py::module_& m) {
       py::arg("gap"), py::arg("bond_width"));
   m.def(
       "diameter_ratio",
-      [](py::object equivalent_diameter, py::object bond_width) {
+      [](ArrayLike equivalent_diameter, ArrayLike bond_width) {
         return map_reals<2>({equivalent_diameter, bond_width}, A2{"equivalent_diameter", "bond_width"},
                             [](const Arr2& x) { return thmc::diameter_ratio(x[0], x[1]); });
       },
@@ -135,7 +135,7 @@ void init_bond(py::module_& m) {
       py::arg("equivalent_diameter"), py::arg("bond_width"));
   m.def(
       "bond_geometry",
-      [](py::object r1, py::object r2, py::object gap, py::object lam) {
+      [](ArrayLike r1, ArrayLike r2, ArrayLike gap, ArrayLike lam) {
         const Broadcast<4> b = broadcast_reals<4>({r1, r2, gap, lam}, A4{"r1", "r2", "gap", "lam"});
         constexpr std::size_t F = 11;
         std::array<py::array_t<double>, F> out;
@@ -157,7 +157,7 @@ void init_bond(py::module_& m) {
       },
       doc("Derived geometry of a bond (eqs. 10-13) as thmc.BondGeometry.", kPair).c_str(), py::arg("r1"),
       py::arg("r2"), py::arg("gap"), py::arg("lam"));
-  const auto volume = [](py::object r1, py::object r2, py::object gap, py::object lam) {
+  const auto volume = [](ArrayLike r1, ArrayLike r2, ArrayLike gap, ArrayLike lam) {
     return map_reals<4>({r1, r2, gap, lam}, A4{"r1", "r2", "gap", "lam"},
                         [](const Arr4& x) { return thmc::hydrate_volume(x[0], x[1], x[2], x[3]); });
   };
@@ -170,7 +170,7 @@ void init_bond(py::module_& m) {
         py::arg("gap"), py::arg("lam"));
   m.def(
       "forms_bond",
-      [](py::object r1, py::object r2, py::object gap, py::object lam, py::object m_cri) {
+      [](ArrayLike r1, ArrayLike r2, ArrayLike gap, ArrayLike lam, ArrayLike m_cri) {
         const Broadcast<5> b = Broadcast<5>(
             {real_array(r1, "r1"), real_array(r2, "r2"), real_array(gap, "gap"), real_array(lam, "lam"),
              real_array(m_cri, "m_cri")},
@@ -191,7 +191,7 @@ void init_bond(py::module_& m) {
   // ---- saturation (eq. 14) ----
   m.def(
       "hydrate_saturation",
-      [](py::object r1, py::object r2, py::object gap, double void_volume, double lam, double m_cri) {
+      [](ArrayLike r1, ArrayLike r2, ArrayLike gap, double void_volume, double lam, double m_cri) {
         const std::vector<thmc::ParticlePair<double>> pairs = particle_pairs(r1, r2, gap);
         const thmc::SaturationResult<double> s = thmc::hydrate_saturation(pairs, void_volume, lam, m_cri);
         return make_result("SaturationResult", s.saturation, s.hydrate_volume, s.bonded_pairs);
@@ -203,7 +203,7 @@ void init_bond(py::module_& m) {
       py::arg("r1"), py::arg("r2"), py::arg("gap"), py::arg("void_volume"), py::arg("lam"), py::arg("m_cri") = 0.05);
   m.def(
       "solve_radius_multiplier",
-      [](py::object r1, py::object r2, py::object gap, double void_volume, double target, double m_cri,
+      [](ArrayLike r1, ArrayLike r2, ArrayLike gap, double void_volume, double target, double m_cri,
          double tolerance, int max_iterations) {
         const std::vector<thmc::ParticlePair<double>> pairs = particle_pairs(r1, r2, gap);
         const thmc::RadiusMultiplierResult<double> r =
@@ -223,8 +223,8 @@ void init_bond(py::module_& m) {
   // ---- stiffness (Table 2 bottom, docs/physics.md 4) ----
   m.def(
       "bond_stiffness",
-      [](py::object E_b, py::object nu_b, py::object r1, py::object r2, py::object gap, py::object lam,
-         py::object m_floor) {
+      [](ArrayLike E_b, ArrayLike nu_b, ArrayLike r1, ArrayLike r2, ArrayLike gap, ArrayLike lam,
+         ArrayLike m_floor) {
         const Broadcast<7> b(
             {real_array(E_b, "E_b"), real_array(nu_b, "nu_b"), real_array(r1, "r1"), real_array(r2, "r2"),
              real_array(gap, "gap"), real_array(lam, "lam"), real_array(m_floor, "m_floor")},
@@ -256,7 +256,7 @@ void init_bond(py::module_& m) {
       py::arg("m_floor") = thmc::default_slenderness_floor<double>());
   m.def(
       "normal_stiffness_factor",
-      [](py::object n, py::object m_) {
+      [](ArrayLike n, ArrayLike m_) {
         return map_reals<2>({n, m_}, A2{"n", "m"},
                             [](const Arr2& x) { return thmc::normal_stiffness_factor(x[0], x[1]); });
       },
@@ -266,7 +266,7 @@ void init_bond(py::module_& m) {
       py::arg("n"), py::arg("m"));
   m.def(
       "rolling_stiffness_factor",
-      [](py::object n, py::object m_) {
+      [](ArrayLike n, ArrayLike m_) {
         return map_reals<2>({n, m_}, A2{"n", "m"},
                             [](const Arr2& x) { return thmc::rolling_stiffness_factor(x[0], x[1]); });
       },
@@ -277,7 +277,7 @@ void init_bond(py::module_& m) {
       py::arg("n"), py::arg("m"));
   m.def(
       "bond_shear_stiffness",
-      [](py::object kn, py::object nu_b) {
+      [](ArrayLike kn, ArrayLike nu_b) {
         return map_reals<2>({kn, nu_b}, A2{"normal_stiffness", "nu_b"},
                             [](const Arr2& x) { return thmc::bond_shear_stiffness(x[0], x[1]); });
       },
@@ -286,7 +286,7 @@ void init_bond(py::module_& m) {
       py::arg("normal_stiffness"), py::arg("nu_b"));
   m.def(
       "bond_twisting_stiffness",
-      [](py::object kr, py::object nu_b) {
+      [](ArrayLike kr, ArrayLike nu_b) {
         return map_reals<2>({kr, nu_b}, A2{"rolling_stiffness", "nu_b"},
                             [](const Arr2& x) { return thmc::bond_twisting_stiffness(x[0], x[1]); });
       },
@@ -297,7 +297,7 @@ void init_bond(py::module_& m) {
   // ---- failure envelope (eqs. 5-9) ----
   m.def(
       "bond_resistances",
-      [](py::object sigma_t, py::object sigma_c, py::object rb) {
+      [](ArrayLike sigma_t, ArrayLike sigma_c, ArrayLike rb) {
         const Broadcast<3> b =
             broadcast_reals<3>({sigma_t, sigma_c, rb}, A3{"tensile_strength", "compressive_strength", "bond_radius"});
         auto t = output<double>(b.shape());
@@ -323,7 +323,7 @@ void init_bond(py::module_& m) {
       "resistances: a thmc.BondResistances (from bond_resistances(); fields may be arrays) or any object with "
       "attributes tensile [N], compressive [N], bond_radius [m].";
   const auto resistance_function = [](auto f) {
-    return [f](py::object normal_force, py::object resistances) {
+    return [f](ArrayLike normal_force, py::object resistances) {
       const std::array<py::object, 3> r = resistance_fields(resistances);
       return map_reals<4>({normal_force, r[0], r[1], r[2]},
                           A4{"normal_bond_force", "resistances.tensile", "resistances.compressive",
@@ -366,7 +366,7 @@ void init_bond(py::module_& m) {
       "twisting_moment |M_t,b| [N m] >= 0.";
   m.def(
       "is_broken",
-      [](py::object fn, py::object fs, py::object mr, py::object mt, py::object resistances) {
+      [](ArrayLike fn, ArrayLike fs, ArrayLike mr, ArrayLike mt, py::object resistances) {
         const std::array<py::object, 3> r = resistance_fields(resistances);
         const Broadcast<7> b({real_array(fn, "normal_force"), real_array(fs, "shear_force"),
                               real_array(mr, "rolling_moment"), real_array(mt, "twisting_moment"),
@@ -389,7 +389,7 @@ void init_bond(py::module_& m) {
       py::arg("resistances"));
   m.def(
       "envelope_check",
-      [](py::object fn, py::object fs, py::object mr, py::object mt, py::object resistances) {
+      [](ArrayLike fn, ArrayLike fs, ArrayLike mr, ArrayLike mt, py::object resistances) {
         const std::array<py::object, 3> r = resistance_fields(resistances);
         const Broadcast<7> b({real_array(fn, "normal_force"), real_array(fs, "shear_force"),
                               real_array(mr, "rolling_moment"), real_array(mt, "twisting_moment"),
@@ -443,7 +443,7 @@ void init_bond(py::module_& m) {
     properties_fields += (properties_fields.empty() ? "" : ", ") + f.name + " " + f.meaning + " [" + f.unit + "]";
   m.def(
       "bond_properties",
-      [](py::object r1, py::object r2, py::object gap, py::object hydrate, py::object bond) {
+      [](ArrayLike r1, ArrayLike r2, ArrayLike gap, py::object hydrate, py::object bond) {
         const BP params = parse_bond_parameters(bond);
         for (const char* f : {"youngs_modulus", "compressive_strength", "tensile_strength"})
           if (!py::hasattr(hydrate, f))

@@ -32,6 +32,25 @@
 namespace thmc_py {
 
 namespace py = pybind11;
+
+/// Argument types as help() and the signatures name them; both take any Python object (the
+/// conversion and its checks are the helpers' below: real_array, parse_enum).
+inline int accepts_any_object(PyObject*) { return 1; }
+/// A number or an array of numbers: a Python scalar or anything numpy.asarray converts.
+class ArrayLike : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(ArrayLike, object, accepts_any_object)
+};
+/// Contact states or kinematics: a structured numpy array of their dtype.
+class StructuredArg : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(StructuredArg, object, accepts_any_object)
+};
+/// An option: its name (str) or the member of its IntEnum.
+class OptionArg : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(OptionArg, object, accepts_any_object)
+};
 using ssize = py::ssize_t;
 
 // ---- errors ---------------------------------------------------------------------------------
@@ -351,3 +370,18 @@ void init_internal(py::module_& m);
 void init_law_testing(py::module_& t);
 
 }  // namespace thmc_py
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<thmc_py::ArrayLike> {
+  static constexpr auto name = const_name("numpy.typing.ArrayLike");
+};
+template <>
+struct handle_type_name<thmc_py::StructuredArg> {
+  static constexpr auto name = const_name("numpy.ndarray");
+};
+template <>
+struct handle_type_name<thmc_py::OptionArg> {
+  static constexpr auto name = const_name("str | enum.IntEnum");
+};
+}  // namespace pybind11::detail

@@ -46,7 +46,7 @@ void init_hydrate(py::module_& m) {
   // ---- phase equilibrium (eqs. 15, 18-20) ----
   m.def(
       "salinity_factor",
-      [](py::object w) {
+      [](ArrayLike w) {
         return map_reals<1>({w}, A{"w"}, [](const std::array<double, 1>& x) { return thmc::salinity_factor(x[0]); });
       },
       doc("Salinity factor f(w) = 1 + 0.00253 (w/w0) + 0.00059 (w/w0)^2 [-] (eqs. 19/20), w0 = 3 wt%.",
@@ -55,7 +55,7 @@ void init_hydrate(py::module_& m) {
       py::arg("w"));
   m.def(
       "kink_temperature",
-      [](py::object w) {
+      [](ArrayLike w) {
         return map_reals<1>({w}, A{"w"}, [](const std::array<double, 1>& x) { return thmc::kink_temperature(x[0]); });
       },
       doc("Kink temperature T0(w) = 273 K / f(w) [K] where the two branches of eq. 18 meet (docs/physics.md 6).",
@@ -64,7 +64,7 @@ void init_hydrate(py::module_& m) {
       py::arg("w"));
   m.def(
       "equilibrium_pressure",
-      [](py::object T, py::object w, py::object curve) {
+      [](ArrayLike T, ArrayLike w, OptionArg curve) {
         if (parse_enum<EquilibriumCurve>(curve, "curve") == EquilibriumCurve::moridis)
           return map_reals<2>({T, w}, A2{"T", "w"}, [](const std::array<double, 2>& x) {
             return thmc::equilibrium_pressure<thmc::MoridisCurve>(x[0], x[1]);
@@ -79,7 +79,7 @@ void init_hydrate(py::module_& m) {
       py::arg("T"), py::arg("w"), py::arg("curve") = "paper");
   m.def(
       "equilibrium_temperature",
-      [](py::object P, py::object w, py::object curve) {
+      [](ArrayLike P, ArrayLike w, OptionArg curve) {
         if (parse_enum<EquilibriumCurve>(curve, "curve") == EquilibriumCurve::moridis)
           return map_reals<2>({P, w}, A2{"P", "w"}, [](const std::array<double, 2>& x) {
             return thmc::equilibrium_temperature<thmc::MoridisCurve>(x[0], x[1]);
@@ -95,7 +95,7 @@ void init_hydrate(py::module_& m) {
   // ---- stability distance and zone (eqs. 21, 22) ----
   m.def(
       "zone_boundary_pressure",
-      [](py::object T, py::object w) {
+      [](ArrayLike T, ArrayLike w) {
         return map_reals<2>({T, w}, A2{"T", "w"},
                             [](const std::array<double, 2>& x) { return thmc::zone_boundary_pressure(x[0], x[1]); });
       },
@@ -106,7 +106,7 @@ void init_hydrate(py::module_& m) {
       py::arg("T"), py::arg("w"));
   m.def(
       "stability_zone",
-      [](py::object T, py::object P, py::object w) {
+      [](ArrayLike T, ArrayLike P, ArrayLike w) {
         const Broadcast<3> b = broadcast_reals<3>({T, P, w}, A3{"T", "P", "w"});
         py::array_t<std::int8_t> zone = output<std::int8_t>(b.shape());
         std::int8_t* z = zone.mutable_data();
@@ -122,7 +122,7 @@ void init_hydrate(py::module_& m) {
       py::arg("T"), py::arg("P"), py::arg("w"));
   m.def(
       "stability",
-      [](py::object T, py::object P, py::object w, py::object normalisation) {
+      [](ArrayLike T, ArrayLike P, ArrayLike w, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         const Broadcast<3> b = broadcast_reals<3>({T, P, w}, A3{"T", "P", "w"});
         py::array_t<double> distance = output<double>(b.shape());
@@ -143,7 +143,7 @@ void init_hydrate(py::module_& m) {
       py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = default_normalisation_name());
   m.def(
       "stability_distance",
-      [](py::object T, py::object P, py::object w, py::object normalisation) {
+      [](ArrayLike T, ArrayLike P, ArrayLike w, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         return map_reals<3>({T, P, w}, A3{"T", "P", "w"}, [n](const std::array<double, 3>& x) {
           return thmc::stability_distance(x[0], x[1], x[2], n);
@@ -159,7 +159,7 @@ void init_hydrate(py::module_& m) {
   // ---- strength and modulus (eqs. 16, 17, 23) ----
   m.def(
       "peak_deviator_stress",
-      [](py::object L) {
+      [](ArrayLike L) {
         return map_reals<1>({L}, A{"L"},
                             [](const std::array<double, 1>& x) { return thmc::peak_deviator_stress(x[0]); });
       },
@@ -168,7 +168,7 @@ void init_hydrate(py::module_& m) {
       py::arg("L"));
   m.def(
       "secant_modulus",
-      [](py::object L) {
+      [](ArrayLike L) {
         return map_reals<1>({L}, A{"L"}, [](const std::array<double, 1>& x) { return thmc::secant_modulus(x[0]); });
       },
       doc("Secant modulus E50 = 888.78 MPa * L + 150.49 MPa [Pa] (eq. 17); the bond modulus E_b.",
@@ -177,7 +177,7 @@ void init_hydrate(py::module_& m) {
       py::arg("L"));
   m.def(
       "compressive_strength",
-      [](py::object T, py::object P, py::object w, py::object alpha_s, py::object normalisation) {
+      [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         return map_reals<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"}, [n](const std::array<double, 4>& x) {
           return thmc::compressive_strength(x[0], x[1], x[2], x[3], n);
@@ -190,7 +190,7 @@ void init_hydrate(py::module_& m) {
       py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name());
   m.def(
       "tensile_strength",
-      [](py::object T, py::object P, py::object w, py::object alpha_s, py::object normalisation) {
+      [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         return map_reals<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"}, [n](const std::array<double, 4>& x) {
           return thmc::tensile_strength(x[0], x[1], x[2], x[3], n);
@@ -203,7 +203,7 @@ void init_hydrate(py::module_& m) {
       py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name());
   m.def(
       "solve_tensile_strength",
-      [](py::object T, py::object P, py::object w, py::object alpha_s, py::object normalisation, py::object solver) {
+      [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation, OptionArg solver) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         const auto how = parse_enum<thmc::TensileSolver>(solver, "solver");
         const Broadcast<4> b = broadcast_reals<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"});
@@ -239,7 +239,7 @@ void init_hydrate(py::module_& m) {
       py::arg("solver") = "closed_form");
   m.def(
       "wright_omega",
-      [](py::object xi) {
+      [](ArrayLike xi) {
         return map_reals<1>({xi}, A{"xi"}, [](const std::array<double, 1>& x) { return thmc::wright_omega(x[0]); });
       },
       doc("Wright omega function: the w > 0 with w + ln w = xi (= W0(exp(xi))) [-]; used by eq. 23's closed form.",
@@ -252,7 +252,7 @@ void init_hydrate(py::module_& m) {
         "Volume of the laboratory reference cylinder, 50 mm diameter x 75 mm height [m^3] (eq. 24, docs/physics.md 8).");
   m.def(
       "weibull_strength_ratio",
-      [](py::object v_ref, py::object v, py::object m_w) {
+      [](ArrayLike v_ref, ArrayLike v, ArrayLike m_w) {
         return map_reals<3>({v_ref, v, m_w}, A3{"reference_volume", "volume", "weibull_modulus"},
                             [](const std::array<double, 3>& x) { return thmc::weibull_strength_ratio(x[0], x[1], x[2]); });
       },
@@ -262,7 +262,7 @@ void init_hydrate(py::module_& m) {
       py::arg("reference_volume"), py::arg("volume"), py::arg("weibull_modulus"));
   m.def(
       "weibull_modulus_from_ratio",
-      [](py::object ratio, py::object v_ref, py::object v) {
+      [](ArrayLike ratio, ArrayLike v_ref, ArrayLike v) {
         return map_reals<3>({ratio, v_ref, v}, A3{"ratio", "reference_volume", "volume"},
                             [](const std::array<double, 3>& x) {
                               return thmc::weibull_modulus_from_ratio(x[0], x[1], x[2]);
@@ -277,7 +277,7 @@ void init_hydrate(py::module_& m) {
                          "Size-effect factor alpha_s of eq. 23: constant (paper: 30) or Weibull scaling per bond, "
                          "alpha_s = (v_ref / v_bond)^(1/m) (eq. 24). Build with constant_size_effect() or "
                          "weibull_size_effect().")
-      .def(py::init([](py::object kind, double alpha, double weibull_modulus, double reference_volume) {
+      .def(py::init([](OptionArg kind, double alpha, double weibull_modulus, double reference_volume) {
              SizeEffect e;
              e.kind = parse_enum<thmc::SizeEffectKind>(kind, "size_effect.kind");
              e.alpha = alpha;
@@ -291,7 +291,7 @@ void init_hydrate(py::module_& m) {
            py::arg("reference_volume") = SizeEffect{}.reference_volume)
       .def_property(
           "kind", [](const SizeEffect& e) { return enum_member(e.kind); },
-          [](SizeEffect& e, py::object kind) { e.kind = parse_enum<thmc::SizeEffectKind>(kind, "size_effect.kind"); },
+          [](SizeEffect& e, OptionArg kind) { e.kind = parse_enum<thmc::SizeEffectKind>(kind, "size_effect.kind"); },
           "thmc.SizeEffectKind: constant or weibull")
       .def_readwrite("alpha", &SizeEffect::alpha, "constant alpha_s [-] (paper: 30), used when kind is constant")
       .def_readwrite("weibull_modulus", &SizeEffect::weibull_modulus, "Weibull modulus m [-], used when weibull")
@@ -335,7 +335,7 @@ void init_hydrate(py::module_& m) {
       py::arg("weibull_modulus"), py::arg("reference_volume") = thmc::reference_cylinder_volume<double>());
   m.def(
       "alpha_s",
-      [](py::object size_effect, py::object bond_volume) {
+      [](py::object size_effect, ArrayLike bond_volume) {
         const SizeEffect e = parse_size_effect(size_effect);
         return map_reals<1>({bond_volume}, A{"bond_volume"},
                             [&e](const std::array<double, 1>& x) { return thmc::alpha_s(e, x[0]); });
@@ -349,8 +349,8 @@ void init_hydrate(py::module_& m) {
   // ---- hydrate properties (eqs. 17, 21-24) ----
   m.def(
       "hydrate_properties",
-      [](py::object T, py::object P, py::object w, py::object normalisation, py::object size_effect,
-         py::object tensile_solver, py::object bond_volume) {
+      [](ArrayLike T, ArrayLike P, ArrayLike w, OptionArg normalisation, py::object size_effect,
+         OptionArg tensile_solver, ArrayLike bond_volume) {
         thmc::HydrateOptions<double> options;
         options.normalisation = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         options.size_effect = parse_size_effect(size_effect);

@@ -484,7 +484,7 @@ void init_law(py::module_& m) {
 
   m.def(
       "validate_kinematics",
-      [](py::object kinematics) {
+      [](StructuredArg kinematics) {
         const Broadcast<1> b({kinematics_array(kinematics)}, {"kinematics"});
         b.run([](ssize, const std::array<const char*, 1>& p) {
           Kinematics k;
@@ -500,7 +500,7 @@ void init_law(py::module_& m) {
   // ---- the step ----
   m.def(
       "step",
-      [](const Params& params, py::object state, py::object kinematics, double dt, std::int64_t step_index) {
+      [](const Params& params, py::object state, StructuredArg kinematics, double dt, std::int64_t step_index) {
         const bool as_scalar = !py::isinstance<py::array>(state);
         return with_state_model(state, [&](auto mo, py::array s) {
           using Mo = decltype(mo);
@@ -525,8 +525,8 @@ void init_law(py::module_& m) {
       py::arg("params"), py::arg("state"), py::arg("kinematics"), py::arg("dt"), py::arg("step_index") = 0);
   m.def(
       "step_batch",
-      [](const Params& params, py::object states, py::object kinematics, double dt, std::int64_t step_index,
-         py::object out) {
+      [](const Params& params, StructuredArg states, StructuredArg kinematics, double dt, std::int64_t step_index,
+         StructuredArg out) {
         return with_state_model(states, [&](auto mo, py::array s) {
           using Mo = decltype(mo);
           return Mo::step(params, s, structured(kinematics, "kinematics"), dt, step_index, out);
@@ -541,7 +541,7 @@ void init_law(py::module_& m) {
       py::kw_only(), py::arg("out") = py::none());
   m.def(
       "create_bond",
-      [](py::object states, py::object properties, py::object youngs_modulus) {
+      [](StructuredArg states, py::object properties, ArrayLike youngs_modulus) {
         return with_state_model(states, [&](auto mo, py::array s) {
           return decltype(mo)::create_bond(s, properties, youngs_modulus);
         });
@@ -552,7 +552,7 @@ void init_law(py::module_& m) {
       py::arg("states"), py::arg("properties"), py::arg("youngs_modulus") = 0.0);
   m.def(
       "update_environment",
-      [](py::object states, py::object hydrate) {
+      [](StructuredArg states, py::object hydrate) {
         return with_state_model(states, [&](auto mo, py::array s) { return decltype(mo)::update_environment(s, hydrate); });
       },
       "Model 'all': new states following a change of T, P or w: stiffnesses scale with the new E_b, "
@@ -561,13 +561,13 @@ void init_law(py::module_& m) {
       py::arg("states"), py::arg("hydrate"));
   m.def(
       "bonded",
-      [](py::object states) { return with_state_model(states, [](auto mo, py::array s) { return decltype(mo)::bonded(s); }); },
+      [](StructuredArg states) { return with_state_model(states, [](auto mo, py::array s) { return decltype(mo)::bonded(s); }); },
       "True where the contact carries an intact bond, i.e. the bond part of eqs. 1-4 is active (bool array; "
       "bool for one state).",
       py::arg("states"));
   m.def(
       "contact_stiffness",
-      [](const Params& params, py::object states, py::object ri, py::object rj, py::object gap) {
+      [](const Params& params, StructuredArg states, ArrayLike ri, ArrayLike rj, ArrayLike gap) {
         return with_state_model(states, [&](auto mo, py::array s) { return decltype(mo)::stiffness(params, s, ri, rj, gap); });
       },
       "Total stiffnesses of contacts in their current state (particle part while overlapping, bond part while "
@@ -578,7 +578,7 @@ void init_law(py::module_& m) {
   // ---- particle part and time step ----
   m.def(
       "particle_stiffness",
-      [](const Particle& particle, py::object ri, py::object rj) {
+      [](const Particle& particle, ArrayLike ri, ArrayLike rj) {
         thmc::validate(particle);
         const Broadcast<2> b = broadcast_reals<2>({ri, rj}, std::array<const char*, 2>{"radius_i", "radius_j"});
         std::array<py::array_t<double>, 5> out;
@@ -606,8 +606,8 @@ void init_law(py::module_& m) {
       py::arg("particle"), py::arg("radius_i"), py::arg("radius_j"));
   m.def(
       "critical_time_step",
-      [](py::object stiffness, py::object mi, py::object Ii, py::object ai, py::object mj, py::object Ij,
-         py::object aj) {
+      [](py::object stiffness, ArrayLike mi, ArrayLike Ii, ArrayLike ai, ArrayLike mj, ArrayLike Ij,
+         ArrayLike aj) {
         for (const char* f : {"normal", "shear", "rolling", "twisting"})
           if (!py::hasattr(stiffness, f))
             throw py::type_error(std::string("thmc: stiffness must be a thmc.ContactStiffness (has no ") + f + ")");
