@@ -125,11 +125,15 @@ def tables(runs, markdown=False):
     sand = [r for r in runs if not r.get("hydrate")]
     if sand:
         def case(r):
-            return {"csr": f"eta {r['stress_ratio']:g}", "ctc": f"sigma3 {r['confining_stress_Pa'] / 1e6:g} MPa"}.get(
-                r["test"], "")
-        rows = [[r["test"], case(r), fmt(mpa(r["peak_q_Pa"])), fmt(mpa(r["residual_q_Pa"])),
+            if r["test"] == "csr":
+                return f"eta {r['stress_ratio']:g}"
+            return f"sigma3 {r['confining_stress_Pa'] / 1e6:g} MPa" if r["test"] == "ctc" else ""
+        # summary.json has only the keys of its test: a CSR its stress ratio, a CTC its confining
+        # stress, the shear tests their strengths.
+        rows = [[r["test"], case(r), fmt(mpa(r.get("peak_q_Pa"))), fmt(mpa(r.get("residual_q_Pa"))),
                  f"{r['void_ratio_start']:.3f}", f"{r['void_ratio_end']:.3f}"]
-                for r in sorted(sand, key=lambda r: (r["test"], r["stress_ratio"], r["confining_stress_Pa"]))]
+                for r in sorted(sand, key=lambda r: (r["test"], r.get("stress_ratio", 0),
+                                                     r.get("confining_stress_Pa", 0)))]
         print_table("pure sand (no bonds)", ["test", "case", "peak q", "residual q", "e start", "e end"], rows,
                     markdown)
 

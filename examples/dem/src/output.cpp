@@ -194,7 +194,15 @@ double digits8(double v) {
   return std::strtod(buf, nullptr);
 }
 
-// The metrics of a run (summary.json), from its time series alone; sets (or replaces) their keys in j.
+// Which of summary.json's test-specific keys a test has: the structural yield of a compression
+// (ic, csr), the shear strength of a shear test (ctc, csr), the load of each stress path.
+bool compression_test(const std::string& test) { return test == "ic" || test == "csr"; }
+bool shear_test(const std::string& test) { return test == "ctc" || test == "csr"; }
+constexpr const char* yield_keys[] = {"yield_macro", "yield_micro", "yield_macro_log", "yield_micro_log"};
+constexpr const char* shear_keys[] = {"peak_q_Pa", "peak_axial_strain", "residual_q_Pa", "e50_Pa"};
+
+// The metrics of a run (summary.json), from its time series alone; sets (or replaces) the keys of
+// its test in j and removes those of other tests.
 void set_metrics(Json& j, const std::vector<Row>& rows, const std::string& test, double prepare_stress) {
   std::vector<double> p, e, b, eps, q;
   double e_start = 0, p_start = 0;
@@ -207,7 +215,7 @@ void set_metrics(Json& j, const std::vector<Row>& rows, const std::string& test,
   // Yield is sought on the loading branch only: up to the largest p' (a CSR sample that fails in
   // shear comes back down the e-p' curve); the first doubling of p' is left out: there the sample
   // leaves the anisotropic 1-D state.
-  const bool compression = test == "ic" || test == "csr";
+  const bool compression = compression_test(test);
   const std::size_t branch = std::size_t(std::max_element(p.begin(), p.end()) - p.begin()) + 1;
   const bool peaked = branch + 1 < p.size() && p.back() < 0.95 * p[branch - 1];  // p' turned back
   p.resize(std::min(p.size(), branch)), e.resize(p.size()), b.resize(p.size());
@@ -219,14 +227,22 @@ void set_metrics(Json& j, const std::vector<Row>& rows, const std::string& test,
   };
   j["void_ratio_start"] = digits8(e_start);
   j["mean_stress_start_Pa"] = digits8(p_start);
-  j["yield_macro"] = yield(e, -1, StressAxis::linear);
-  j["yield_micro"] = yield(b, +1, StressAxis::linear);
-  j["yield_macro_log"] = yield(e, -1, StressAxis::log);
-  j["yield_micro_log"] = yield(b, +1, StressAxis::log);
-  j["peak_q_Pa"] = digits8(s.peak);
-  j["peak_axial_strain"] = digits8(s.peak_strain);
-  j["residual_q_Pa"] = digits8(s.residual);
-  j["e50_Pa"] = digits8(s.secant_modulus);
+  if (compression) {
+    j["yield_macro"] = yield(e, -1, StressAxis::linear);
+    j["yield_micro"] = yield(b, +1, StressAxis::linear);
+    j["yield_macro_log"] = yield(e, -1, StressAxis::log);
+    j["yield_micro_log"] = yield(b, +1, StressAxis::log);
+  } else {
+    for (const char* key : yield_keys) j.erase(key);
+  }
+  if (shear_test(test)) {
+    j["peak_q_Pa"] = digits8(s.peak);
+    j["peak_axial_strain"] = digits8(s.peak_strain);
+    j["residual_q_Pa"] = digits8(s.residual);
+    j["e50_Pa"] = digits8(s.secant_modulus);
+  } else {
+    for (const char* key : shear_keys) j.erase(key);
+  }
 }
 
 }  // namespace
@@ -242,8 +258,8 @@ void Simulation::write_summary() const {
   j["salinity_wt_percent"] = digits8(cfg_.salinity);
   j["normalisation"] = cfg_.normalisation;
   j["hydrate"] = cfg_.hydrate;
-  j["stress_ratio"] = digits8(cfg_.stress_ratio);
-  j["confining_stress_Pa"] = digits8(cfg_.confining_stress);
+  if (cfg_.test == "csr") j["stress_ratio"] = digits8(cfg_.stress_ratio);
+  if (cfg_.test == "ctc") j["confining_stress_Pa"] = digits8(cfg_.confining_stress);
   j["prepare_stress_Pa"] = digits8(cfg_.prepare_stress);
   j["particles"] = size();
   j["radius_multiplier"] = digits8(lambda_);

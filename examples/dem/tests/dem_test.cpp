@@ -584,6 +584,41 @@ TEST_F(Sample, RestartIsBitIdentical) {
       EXPECT_EQ(*a, *b) << a.key();
   }
   EXPECT_EQ(analysed["status"], "complete");
+  // Only the keys of an isotropic compression: its yield, no shear strength, no CSR or CTC load.
+  EXPECT_TRUE(written.contains("yield_macro") && written.contains("yield_micro_log"));
+  for (const char* key : {"peak_q_Pa", "peak_axial_strain", "residual_q_Pa", "e50_Pa", "stress_ratio",
+                          "confining_stress_Pa"})
+    EXPECT_FALSE(written.contains(key)) << key;
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(Sample, SummaryHasOnlyTheKeysOfItsTest) {
+  // A triaxial compression, run to its end through the files: its shear strength and confining
+  // stress, no yield of a compression, no stress ratio; --analyse of a summary that carries keys of
+  // another test removes them.
+  Config c = base();
+  c.test = "ctc";
+  c.confining_stress = 1e6;
+  c.final_strain = 0.02;
+  c.axial_strain_rate = 300;
+  c.energy = false;
+  const std::string dir = temp_dir("summary_keys");
+  c.out = dir;
+  Simulation s(c);
+  s.run();
+  ASSERT_EQ(s.stage(), dem::Stage::done);
+  auto j = nlohmann::ordered_json::parse(dem::read_file(dir + "/summary.json"));
+  for (const char* key : {"peak_q_Pa", "peak_axial_strain", "residual_q_Pa", "e50_Pa", "confining_stress_Pa"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"yield_macro", "yield_micro", "yield_macro_log", "yield_micro_log", "stress_ratio",
+                          "energy_residual_J", "environment_increments"})
+    EXPECT_FALSE(j.contains(key)) << key;
+  j["yield_macro"] = nullptr;  // as an older summary had it
+  dem::write_atomically(dir + "/summary.json", j.dump(2));
+  dem::analyse_run(dir);
+  j = nlohmann::ordered_json::parse(dem::read_file(dir + "/summary.json"));
+  EXPECT_FALSE(j.contains("yield_macro"));
+  EXPECT_TRUE(j.contains("peak_q_Pa"));
   std::filesystem::remove_all(dir);
 }
 
