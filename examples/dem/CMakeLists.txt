@@ -6,7 +6,7 @@ if(NOT _thmc_have_json)
 endif()
 add_library(thmc_dem_core STATIC
   src/config.cpp src/physics.cpp src/protocol.cpp src/analysis.cpp src/output.cpp src/size_effect.cpp
-  src/environment.cpp)
+  src/environment.cpp src/vtk.cpp)
 target_include_directories(thmc_dem_core PUBLIC src)
 target_link_libraries(thmc_dem_core PUBLIC thmc::thmc PRIVATE thmc_project_options nlohmann_json::nlohmann_json)
 target_compile_features(thmc_dem_core PUBLIC cxx_std_17)
@@ -90,4 +90,19 @@ output.dir=${CMAKE_CURRENT_BINARY_DIR}/exit_status >/dev/null 2>&1; test $? -eq 
   add_test(NAME thmc_dem_cli_impossible_saturation COMMAND thmc_dem hydrate.saturation=1.5)
   set_tests_properties(thmc_dem_cli_impossible_saturation PROPERTIES LABELS dem
                        PASS_REGULAR_EXPRESSION "key 'hydrate.saturation' = '1.5': must be > 0 and <= 1")
+  # The VTK output (XML PolyData, .pvd series) read back by VTK's own reader (Debian's python3-vtk9).
+  set(_thmc_vtk_python /usr/bin/python3)
+  execute_process(COMMAND ${_thmc_vtk_python} -c "import vtk" RESULT_VARIABLE _thmc_no_vtk OUTPUT_QUIET ERROR_QUIET)
+  if(_thmc_no_vtk EQUAL 0)
+    set(_vtk_out ${CMAKE_CURRENT_BINARY_DIR}/vtk_read_back)
+    add_test(NAME thmc_dem_vtk_read_back
+             COMMAND sh -c "rm -rf ${_vtk_out} && $<TARGET_FILE:thmc_dem> sample.particles=100 load.final_stress=2e6 \
+hydrate.salinity=10 output.vtk_interval=5000 output.progress_interval=0 output.dir=${_vtk_out} >/dev/null && \
+${_thmc_vtk_python} ${CMAKE_CURRENT_SOURCE_DIR}/tests/vtk_read_back.py ${_vtk_out}")
+    set_tests_properties(thmc_dem_vtk_read_back PROPERTIES LABELS dem PASS_REGULAR_EXPRESSION "read by VTK")
+  elseif(THMC_REQUIRE_ALL)
+    message(FATAL_ERROR "thmc: the VTK read-back test needs VTK's Python module (Debian: python3-vtk9)")
+  else()
+    message(STATUS "thmc: the VTK read-back test skipped: no VTK Python module (Debian: python3-vtk9)")
+  endif()
 endif()

@@ -22,6 +22,7 @@
 
 #include "analysis.hpp"
 #include "dem.hpp"
+#include "vtk.hpp"
 
 namespace dem {
 namespace {
@@ -331,42 +332,42 @@ void analyse_run(const std::string& dir) {
 }
 
 void Simulation::write_vtk() const {
-  // Written after a measured step (stress share of that step, positions one step later).
+  // Written after a measured step (stress share of that step, positions one step later). Two
+  // PolyData files per frame over the same points, and a ParaView time series of each.
   const std::string dir = cfg_.out + "/vtk";
   std::filesystem::create_directories(dir);
   const std::size_t n = size();
-  std::ostringstream pts;
-  pts.precision(9);
-  pts << "POINTS " << n << " double\n";
-  for (const Vec& x : x_) pts << x.x << ' ' << x.y << ' ' << x.z << '\n';
+  vtk::PolyData particles;
+  particles.time = time_;
+  particles.step = step_;
+  particles.points.reserve(3 * n);
+  for (const Vec& x : x_) particles.points.insert(particles.points.end(), {x.x, x.y, x.z});
   // Particles: radius, velocity, mean stress share of the last measured step.
-  std::ostringstream o;
-  o.precision(9);
-  o << "# vtk DataFile Version 3.0\nthmc reference DEM particles, step " << step_ << "\nASCII\nDATASET POLYDATA\n"
-    << pts.str() << "VERTICES " << n << ' ' << 2 * n << '\n';
-  for (std::size_t k = 0; k < n; ++k) o << "1 " << k << '\n';
-  o << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
-  for (double r : r_) o << r << '\n';
-  o << "VECTORS velocity double\n";
-  for (const Vec& v : v_) o << v.x << ' ' << v.y << ' ' << v.z << '\n';
-  o << "SCALARS mean_stress double 1\nLOOKUP_TABLE default\n";
-  for (double s : stress_share_) o << s << '\n';
-  char name[64];
-  std::snprintf(name, sizeof name, "/particles_%09lld.vtk", static_cast<long long>(step_));
-  write_atomically(dir + name, o.str());
+  particles.verts.resize(n);
+  for (std::size_t k = 0; k < n; ++k) particles.verts[k] = std::int64_t(k);
+  vtk::Array radius{"radius", 1, r_, {}}, velocity{"velocity", 3, {}, {}}, stress{"mean_stress", 1, stress_share_, {}};
+  for (const Vec& v : v_) velocity.float64.insert(velocity.float64.end(), {v.x, v.y, v.z});
+  particles.point_data = {std::move(radius), std::move(velocity), std::move(stress)};
   // Bonds: one line per bond created at hydrate formation; state = Fate code (0 intact, 1 broken in
   // tension, 2 in compression, 3 with no strength: outside the stability field); term = the
   // failure mode's term (eq. 5: 0 normal, 1 shear, 2 rolling, 3 twisting), -1 while intact.
-  std::ostringstream b;
-  b << "# vtk DataFile Version 3.0\nthmc reference DEM bonds, step " << step_ << "\nASCII\nDATASET POLYDATA\n"
-    << pts.str() << "LINES " << bonds_.size() << ' ' << 3 * bonds_.size() << '\n';
-  for (const Bond& d : bonds_) b << "2 " << d.i << ' ' << d.j << '\n';
-  b << "CELL_DATA " << bonds_.size() << "\nSCALARS state int 1\nLOOKUP_TABLE default\n";
-  for (const Bond& d : bonds_) b << int(d.fate.code) << '\n';
-  b << "SCALARS term int 1\nLOOKUP_TABLE default\n";
-  for (const Bond& d : bonds_) b << (d.fate == Fate::intact() ? -1 : int(d.term)) << '\n';
-  std::snprintf(name, sizeof name, "/bonds_%09lld.vtk", static_cast<long long>(step_));
-  write_atomically(dir + name, b.str());
+  vtk::PolyData bonds;
+  bonds.time = time_;
+  bonds.step = step_;
+  bonds.points = particles.points;
+  vtk::Array state{"state", 1, {}, {}}, term{"term", 1, {}, {}};
+  for (const Bond& d : bonds_) {
+    bonds.lines.insert(bonds.lines.end(), {std::int64_t(d.i), std::int64_t(d.j)});
+    state.int32.push_back(int(d.fate.code));
+    term.int32.push_back(d.fate == Fate::intact() ? -1 : int(d.term));
+  }
+  if (!bonds_.empty()) bonds.cell_data = {std::move(state), std::move(term)};
+  char name[64];
+  for (const auto& [series, data] : {std::pair{"particles", &particles}, std::pair{"bonds", &bonds}}) {
+    std::snprintf(name, sizeof name, "%s_%09lld.vtp", series, static_cast<long long>(step_));
+    write_atomically(dir + "/" + name, vtk::polydata_file(*data));
+    vtk::update_time_series(cfg_.out + "/" + series + ".pvd", std::string("vtk/") + name, step_, time_);
+  }
 }
 
 void Simulation::report_progress(bool force) {
