@@ -17,6 +17,7 @@
 #include "config.hpp"
 #include "dem.hpp"
 #include "temp_dir.hpp"
+#include "vtk.hpp"
 
 namespace {
 
@@ -310,6 +311,42 @@ TEST(Pair, StretchedBondPullsWithItsStiffnessAndBreaksInTension) {
   EXPECT_EQ(sim.bonds()[0].fate, dem::Fate::broken_on(thmc::FailureSide::tension));
   EXPECT_LT(sim.bonds()[0].normal_force, 0.0);
   EXPECT_EQ(sim.forces()[0].x, 0.0);  // no debris: the separated pair carries nothing
+}
+
+// ---------------------------------------------------------------- VTK output
+
+TEST(Vtk, TimeSeriesKeepsTheFramesBeforeAResumedStepAndRewritesTheRest) {
+  const std::string dir = temp_dir("pvd");
+  const std::string pvd = dir + "/particles.pvd";
+  for (std::int64_t step : {1, 100, 200, 300}) dem::vtk::update_time_series(pvd, "vtk/f" + std::to_string(step), step, 1e-3 * double(step));
+  // Resumed from a checkpoint at step 150: the frames from 200 on are written again.
+  dem::vtk::update_time_series(pvd, "vtk/f200b", 200, 0.25);
+  const std::string text = dem::read_file(pvd);
+  EXPECT_NE(text.find("step=\"100\" part=\"0\" file=\"vtk/f100\""), std::string::npos) << text;
+  EXPECT_NE(text.find("timestep=\"0.25\" step=\"200\" part=\"0\" file=\"vtk/f200b\""), std::string::npos) << text;
+  EXPECT_EQ(text.find("vtk/f300"), std::string::npos) << text;
+  EXPECT_EQ(text.find("vtk/f200\""), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Vtk, PolyDataAppendsEachArrayAfterItsByteCount) {
+  dem::vtk::PolyData p;
+  p.points = {0, 0, 0, 1, 2, 3};
+  p.lines = {0, 1};
+  p.cell_data = {dem::vtk::Array{"state", 1, {}, {7}}};
+  const std::string f = dem::vtk::polydata_file(p);
+  EXPECT_NE(f.find("NumberOfPoints=\"2\" NumberOfVerts=\"0\" NumberOfLines=\"1\""), std::string::npos);
+  // The points' block: its offset in the header, then a UInt64 byte count of 48 and the 6 doubles.
+  const std::size_t tag = f.find("<Points>");
+  const std::size_t at = f.find("offset=\"", tag) + 8;
+  const std::size_t offset = std::stoull(f.substr(at));
+  const std::size_t data = f.find("_", f.find("<AppendedData")) + 1 + offset;
+  std::uint64_t count = 0;
+  double y = 0;
+  std::memcpy(&count, f.data() + data, sizeof count);
+  std::memcpy(&y, f.data() + data + 8 + 4 * sizeof(double), sizeof y);
+  EXPECT_EQ(count, 48u);
+  EXPECT_EQ(y, 2.0);
 }
 
 // ---------------------------------------------------------------- a few-hundred-particle sample
