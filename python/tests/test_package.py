@@ -147,6 +147,13 @@ def test_enums_live_in_the_thmc_namespace(name):
     assert getattr(thmc, name).__module__ == "thmc"
 
 
+def test_enums_print_their_names():
+    zone = thmc.stability_zone(278.0, 10e6, 3.0)
+    assert isinstance(zone, thmc.Zone) and str(zone) == zone.name and zone.name in ("I", "II", "III")
+    assert str(thmc.FailureSide.tension) == "tension" and f"{thmc.BondStatus.intact!s}" == "intact"
+    assert int(thmc.FailureSide.compression) == 1  # still an int where a code is wanted
+
+
 def test_readme_examples_run(tmp_path, monkeypatch):
     readme = pathlib.Path(__file__).resolve().parents[1] / "README.md"
     blocks = re.findall(r"```python\n(.*?)```", readme.read_text(), re.S)

@@ -240,6 +240,7 @@ TEST(Pair, BondedPairGivesTheKernelsForces) {
 // leapfrog (no damping, walls far away): the bond keeps its length to the centripetal stretch and
 // holds for 1000 rad (docs/physics.md section 11).
 TEST(Pair, SpinningBondedDoubletKeepsItsLengthAndBond) {
+  THMC_DEM_PHYSICS_ONLY();
   const double r = 1e-4;
   for (const double omega : {1e4, 1e5}) {
     // No damping: a free doublet; the walls well outside the circle it sweeps.
@@ -521,6 +522,7 @@ void expect_same(const Simulation& a, const Simulation& b) {
 // output.energy = false: the law without the energy budget, the same run to the bit (the budget
 // only adds outputs), its energy columns NaN.
 TEST_F(Sample, EnergyBudgetOffRunsTheSamePhysics) {
+  THMC_DEM_PHYSICS_ONLY();
   Config on = base();
   on.salinity = 10;
   Config off = on;
@@ -639,6 +641,7 @@ TEST_F(Sample, SummaryHasOnlyTheKeysOfItsTest) {
   c.final_strain = 0.02;
   c.axial_strain_rate = 300;
   c.energy = false;
+  c.kernel = "scalar";  // (the sample run under the sanitizers that walks the scalar kernel)
   const std::string dir = temp_dir("summary_keys");
   c.out = dir;
   Simulation s(c);

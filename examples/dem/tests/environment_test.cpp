@@ -350,6 +350,7 @@ class EnvironmentSample : public ::testing::Test {
 std::string EnvironmentSample::temp_dir_;
 
 TEST_F(EnvironmentSample, StaysStillWhileItsEnvironmentDoesNotChange) {
+  THMC_DEM_PHYSICS_ONLY();
   Config c = base();
   c.env_path = "0 278 10e6 3; 1 278 10e6 3";
   c.env_time_increment = 0.05;  // 20 increments of an unchanged environment

@@ -19,9 +19,10 @@ inline std::string temp_dir(const std::string& name) {
 }
 
 // A build with AddressSanitizer (g++ defines __SANITIZE_ADDRESS__) runs the DEM 60 to 200 times
-// slower than the Release build. The sample tests whose code paths other sample tests walk too
-// (both kernels, the energy budget, the environment path, checkpoints) check physics, which the
-// Release build checks; under the sanitizers they are skipped, visibly.
+// slower than the Release build. The whole-sample and long-run tests check physics, which the
+// Release build checks; their code paths (both kernels, the energy budget, the environment path,
+// checkpoints) are walked under the sanitizers by the short tests and one sample test, a triaxial
+// compression with the energy budget. Under the sanitizers they are skipped, visibly.
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr bool sanitized_build = true;
 #else

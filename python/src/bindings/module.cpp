@@ -64,6 +64,9 @@ void add_enum(py::module_& m) {
     members.append(py::make_tuple(member.first, static_cast<int>(member.second)));
   py::object cls = py::module_::import("enum").attr("IntEnum")(EnumInfo<E>::name, members, py::arg("module") = "thmc");
   cls.attr("__doc__") = EnumInfo<E>::doc;
+  // str() and print() give the name, as the library's to_string does (IntEnum gives the number).
+  cls.attr("__str__") = py::cpp_function([](py::handle self) { return self.attr("name"); }, py::name("__str__"),
+                                         py::is_method(cls));
   EnumInfo<E>::type = cls.release().ptr();  // one reference kept for the module's lifetime
   m.attr(EnumInfo<E>::name) = py::handle(EnumInfo<E>::type);
 }
