@@ -21,7 +21,12 @@ build="${THMC_DEM_BUILD:-build/release}"
 
 echo "== build (Release, $build)"
 # (the parts whose packages are missing here, the tests and benchmarks, are skipped, one line each)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON | grep "skipped" || true
+log=$(mktemp)
+if ! cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTHMC_WERROR=ON > "$log" 2>&1; then
+  cat "$log"; rm -f "$log"; exit 1
+fi
+grep "skipped" "$log" || true
+rm -f "$log"
 cmake --build "$build" --target thmc_dem -j"$jobs"
 dem="$build/examples/dem/thmc_dem"
 scene=examples/dem/scenes/ic.cfg
