@@ -369,20 +369,16 @@ class Sample : public ::testing::Test {
     c.progress_interval = 0;
     return c;
   }
-  // The prepared sample, made on the first call in this process (a skipped test makes none).
-  static std::string sample_path() {
-    if (temp_dir_.empty()) {
-      temp_dir_ = temp_dir("sample");
-      Config c = settings();
-      c.test = "prepare";
-      c.out = temp_dir_ + "/prepare";
-      Simulation s(c);
-      s.run();
-    }
-    return temp_dir_ + "/prepare/sample.bin";
-  }
-  static void TearDownTestSuite() {
-    if (!temp_dir_.empty()) std::filesystem::remove_all(temp_dir_);
+  static std::string sample_path() { return sample_.path(settings()); }
+  static void TearDownTestSuite() { sample_.remove(); }
+  // A triaxial compression at 1 MPa to `final_strain`.
+  static Config triaxial(double final_strain) {
+    Config c = base();
+    c.test = "ctc";
+    c.confining_stress = 1e6;
+    c.final_strain = final_strain;
+    c.axial_strain_rate = 300;
+    return c;
   }
   static const Simulation& ic(double salinity, bool hydrate, double final_stress) {
     static std::map<std::string, Simulation> cache;
@@ -410,9 +406,9 @@ class Sample : public ::testing::Test {
     ADD_FAILURE() << "p' = " << p << " not reached";
     return NAN;
   }
-  static std::string temp_dir_;
+  static dem_test::PreparedSample sample_;
 };
-std::string Sample::temp_dir_;
+dem_test::PreparedSample Sample::sample_{"sample"};
 
 TEST_F(Sample, IsLooseAndBondedAsThePaperSays) {
   THMC_DEM_PHYSICS_ONLY();
@@ -485,11 +481,7 @@ TEST_F(Sample, EnergyBalanceClosesOverAnIsotropicCompression) {
 }
 
 TEST_F(Sample, EnergyBalanceClosesOverATriaxialCompression) {
-  Config c = base();
-  c.test = "ctc";
-  c.confining_stress = 1e6;
-  c.final_strain = 0.05;
-  c.axial_strain_rate = 300;
+  const Config c = triaxial(0.05);
   Simulation s(c);
   s.advance(c.max_steps);
   ASSERT_EQ(s.stage(), dem::Stage::done);
@@ -635,11 +627,7 @@ TEST_F(Sample, SummaryHasOnlyTheKeysOfItsTest) {
   // A triaxial compression, run to its end through the files: its shear strength and confining
   // stress, no yield of a compression, no stress ratio; --analyse of a summary that carries keys of
   // another test removes them.
-  Config c = base();
-  c.test = "ctc";
-  c.confining_stress = 1e6;
-  c.final_strain = 0.02;
-  c.axial_strain_rate = 300;
+  Config c = triaxial(0.02);
   c.energy = false;
   c.kernel = "scalar";  // (the sample run under the sanitizers that walks the scalar kernel)
   const std::string dir = temp_dir("summary_keys");

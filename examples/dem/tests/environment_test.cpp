@@ -320,21 +320,8 @@ class EnvironmentSample : public ::testing::Test {
     c.sample_file = sample_path(c);
     return c;
   }
-  // The prepared sample of these settings, made on the first call in this process (a skipped test
-  // makes none).
-  static std::string sample_path(Config c) {
-    if (temp_dir_.empty()) {
-      temp_dir_ = dem_test::temp_dir("environment");
-      c.test = "prepare";
-      c.out = temp_dir_ + "/prepare";
-      Simulation s(c);
-      s.run();
-    }
-    return temp_dir_ + "/prepare/sample.bin";
-  }
-  static void TearDownTestSuite() {
-    if (!temp_dir_.empty()) std::filesystem::remove_all(temp_dir_);
-  }
+  static std::string sample_path(const Config& c) { return sample_.path(c); }
+  static void TearDownTestSuite() { sample_.remove(); }
   // Depressurisation 10 -> 3 MPa at 278 K, 3 wt% in steps of 0.5 MPa under 12 MPa total stress
   // (sigma' = 2 MPa rising to 9 MPa): bonds break by both sides and by L = 0.
   static Config depressurisation() {
@@ -345,9 +332,9 @@ class EnvironmentSample : public ::testing::Test {
     c.env_stress = 12e6;
     return c;
   }
-  static std::string temp_dir_;
+  static dem_test::PreparedSample sample_;
 };
-std::string EnvironmentSample::temp_dir_;
+dem_test::PreparedSample EnvironmentSample::sample_{"environment"};
 
 TEST_F(EnvironmentSample, StaysStillWhileItsEnvironmentDoesNotChange) {
   THMC_DEM_PHYSICS_ONLY();

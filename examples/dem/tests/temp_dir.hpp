@@ -5,8 +5,12 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include <unistd.h>
+
+#include "config.hpp"
+#include "dem.hpp"
 
 namespace dem_test {
 
@@ -17,6 +21,31 @@ inline std::string temp_dir(const std::string& name) {
   std::filesystem::create_directories(d);
   return d.string();
 }
+
+/// A sample prepared (test = prepare) once per test process, on the first call of path(): a test
+/// that is skipped prepares none. remove() (a suite's TearDownTestSuite) deletes it.
+class PreparedSample {
+ public:
+  explicit PreparedSample(std::string name) : name_(std::move(name)) {}
+  /// The sample file of `settings` (their prepare keys; the first call's settings make it).
+  std::string path(dem::Config settings) {
+    if (dir_.empty()) {
+      dir_ = temp_dir(name_);
+      settings.sample_file.clear();
+      settings.test = "prepare";
+      settings.out = dir_ + "/prepare";
+      dem::Simulation(settings).run();
+    }
+    return dir_ + "/prepare/sample.bin";
+  }
+  void remove() {
+    if (!dir_.empty()) std::filesystem::remove_all(dir_);
+    dir_.clear();
+  }
+
+ private:
+  std::string name_, dir_;
+};
 
 // A build with AddressSanitizer (g++ defines __SANITIZE_ADDRESS__) runs the DEM 60 to 200 times
 // slower than the Release build. The whole-sample and long-run tests check physics, which the
