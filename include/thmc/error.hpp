@@ -29,10 +29,9 @@ private:
   long double value_;
 };
 
-namespace detail {
-
 /// The shortest decimal form of value that reads back to the same number, as std::to_chars gives
-/// it (0.6, not 0.59999999999999998; 30, not 3e+01); doubles are read back as doubles.
+/// it (0.6, not 0.59999999999999998; 30, not 3e+01); doubles are read back as doubles. Every
+/// message of the library and its hosts prints numbers with it.
 inline std::string shortest_decimal(long double value) {
   char text[64];
   const bool is_double = static_cast<long double>(static_cast<double>(value)) == value;
@@ -40,6 +39,9 @@ inline std::string shortest_decimal(long double value) {
                                            : std::to_chars(text, text + sizeof text, value);
   return std::string(text, r.ptr);
 }
+
+namespace detail {
+using thmc::shortest_decimal;
 
 [[noreturn]] inline void throw_invalid(const char* parameter, long double value, const char* unit,
                                        const std::string& requirement) {

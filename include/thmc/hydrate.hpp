@@ -3,6 +3,7 @@
 #pragma once
 
 #include "thmc/config.hpp"
+#include "thmc/hydrate/caveats.hpp"
 #include "thmc/hydrate/domain.hpp"
 #include "thmc/hydrate/equilibrium.hpp"
 #include "thmc/hydrate/properties.hpp"

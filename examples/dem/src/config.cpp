@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -216,16 +217,6 @@ void set(Config& c, const Key& k, const std::string& value, const std::string& o
   }
 }
 
-// The shortest of 15 and 17 significant digits that reads back exactly.
-std::string number(double v) {
-  for (int digits : {15, 17}) {
-    std::ostringstream os;
-    os.precision(digits);
-    os << v;
-    if (digits == 17 || std::strtod(os.str().c_str(), nullptr) == v) return os.str();
-  }
-  return "";
-}
 
 std::string format(const Config& c, const Key& k) {
   std::ostringstream os;
@@ -255,8 +246,26 @@ void apply_text(Config& c, const std::string& text, const std::string& origin) {
   }
 }
 
+namespace {
+std::string megapascals(double pa) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g MPa", pa / 1e6);
+  return text;
+}
+}  // namespace
+
 void validate(const Config& c) {
   validate_environment(c);
+  // Bonds form at the initial environment: outside the stability field they would have no strength.
+  if (c.hydrate && thmc::stability_distance(c.temperature, c.pore_pressure, c.salinity, normalisation_of(c)) *
+                           c.distance_factor == 0)
+    throw config_error("config: no hydrate bond can form at keys 'hydrate.temperature' = " + value_of(c, "hydrate.temperature") +
+                       " K, 'hydrate.pore_pressure' = " + value_of(c, "hydrate.pore_pressure") +
+                       " Pa, 'hydrate.salinity' = " + value_of(c, "hydrate.salinity") + " wt%" +
+                       (c.distance_factor == 0 ? ", 'hydrate.distance_factor' = 0" : "") +
+                       ": the stability distance L is 0 (outside the hydrate stability field, P <= P_eq(T, w) = " +
+                       megapascals(thmc::equilibrium_pressure(c.temperature, c.salinity)) +
+                       "); raise the pore pressure, lower the temperature, or set hydrate.enabled = false");
   if (c.test == "ctc" && !(c.confining_stress > c.prepare_stress))
     bad(find("load.confining_stress", ""), format(c, find("load.confining_stress", "")), "config",
         "must exceed sample.prepare_stress");

@@ -107,6 +107,8 @@ std::string to_text(const Config& c);
 std::vector<std::string> sample_keys();
 /// The value of one key as text (for comparisons and messages).
 std::string value_of(const Config& c, const std::string& key);
+/// A number in a message: the shortest decimal that reads back to it (30, 0.6, 1e-08).
+inline std::string number(double v) { return thmc::shortest_decimal(v); }
 /// One line per key: name, default, unit, meaning (for --help).
 std::string describe_keys();
 /// The reading of L that hydrate.normalisation names (its value is checked when it is set).

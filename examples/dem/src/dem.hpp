@@ -254,8 +254,13 @@ class Simulation {
   /// Sets the environment of every bond to the path (environment.*) at path time t: each intact
   /// bond follows it through Model::update_environment (environment.cpp); the wall targets follow.
   void apply_environment(double t);
+  /// The causes met so far for which the correlations are extrapolated (thmc::Caveat; summary.json
+  /// "fitted_range_caveats"): each printed once, as a warning line, when first met.
+  thmc::Caveats fitted_range_caveats() const { return caveats_.seen(); }
 
  private:
+  /// Reports the caveats of an environment not met before (`where`: the keys or path it came from).
+  void note_environment(const std::string& where, double temperature, double salinity);
   struct NoSample {};
   Simulation(const Config& config, NoSample);
   template <bool Measured> void forces_impl();
@@ -319,6 +324,7 @@ class Simulation {
   double time_ = 0, dt_ = 0, max_disp2_ = 0, solid_volume_ = 0;
   double lambda_ = 0, saturation_ = 0;
   thmc::HydrateProperties<double> hydrate_{};
+  thmc::CaveatLog caveats_;
   double ramp_from_ = 0, ramp_to_ = 0, ramp_start_ = 0;  // stress ramp (Pa, Pa, s)
   double ref_height_ = 0, ref_volume_ = 0;               // strain references of the stage
   double stage_start_time_ = 0;

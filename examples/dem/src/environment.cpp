@@ -34,11 +34,6 @@
 namespace dem {
 namespace {
 
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
 
 [[noreturn]] void refuse(const std::string& key, const std::string& value, const std::string& why) {
   throw config_error("config: key '" + key + "' = '" + value + "': " + why);
@@ -96,8 +91,10 @@ std::vector<EnvironmentPoint> parse_environment_path(const std::string& text, co
     }
     if (n != 4) refuse(key, t, "a point is four numbers: t [s] T [K] P [Pa] w [wt%]");
     const EnvironmentPoint p{v[0], v[1], v[2], v[3]};
-    if (!(p.temperature > 0)) refuse(key, t, "T must be > 0 K");
-    if (!(p.pressure > 0)) refuse(key, t, "P must be > 0 Pa");
+    if (const std::string why = thmc::domain::temperature_problem(p.temperature); !why.empty())
+      refuse(key, t, "T = " + number(p.temperature) + " K " + why);
+    if (const std::string why = thmc::domain::pressure_problem(p.pressure); !why.empty())
+      refuse(key, t, "P = " + number(p.pressure) + " Pa " + why);
     if (!(p.salinity >= 0 && p.salinity <= thmc::nacl_saturation_salinity))
       refuse(key, t, "w must be in [0, 26.4] wt%");
     if (!path.empty() && !(p.time > path.back().time)) refuse(key, t, "times must increase from point to point");
@@ -254,6 +251,7 @@ void Simulation::apply_environment(double t) {
   Config site_cfg = cfg_;
   const auto properties = [&](const EnvironmentPoint& p) {
     site_cfg.temperature = p.temperature, site_cfg.pore_pressure = p.pressure, site_cfg.salinity = p.salinity;
+    note_environment("environment.path at t = " + number(p.time) + " s", p.temperature, p.salinity);
     return scene_hydrate_properties(site_cfg, options, 0.0);
   };
   const EnvironmentPoint mid = environment_at(path, t - 0.5 * cfg_.env_delay);

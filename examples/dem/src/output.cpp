@@ -270,6 +270,8 @@ void Simulation::write_summary() const {
   j["bond_compressive_strength_Pa"] = digits8(hydrate_.compressive_strength);
   j["bond_tensile_strength_Pa"] = digits8(hydrate_.tensile_strength);
   j["stability_distance"] = digits8(hydrate_.stability_distance);
+  j["fitted_range_caveats"] = Json::array();
+  fitted_range_caveats().for_each([&j](thmc::Caveat c) { j["fitted_range_caveats"].push_back(thmc::to_string(c)); });
   set_metrics(j, rows_, cfg_.test, cfg_.prepare_stress);
   j["void_ratio_end"] = digits8(last.e);
   j["mean_stress_end_Pa"] = digits8(last.p);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <limits>
 #include <type_traits>
 
@@ -253,7 +254,15 @@ Simulation::Simulation(const Config& config) : cfg_(config) {
 
 Simulation::Simulation(const Config& config, NoSample) : cfg_(config) { set_parameters(); }
 
+void Simulation::note_environment(const std::string& where, double temperature, double salinity) {
+  caveats_.first_seen(thmc::domain::caveats(temperature, salinity)).for_each([&](thmc::Caveat c) {
+    std::cerr << "thmc_dem: warning: " << thmc::to_string(c) << ": " << thmc::domain::explain(c) << " (" << where
+              << ": T = " << number(temperature) << " K, w = " << number(salinity) << " wt%)" << std::endl;
+  });
+}
+
 void Simulation::set_parameters() {
+  if (cfg_.hydrate) note_environment("keys hydrate.temperature, hydrate.salinity", cfg_.temperature, cfg_.salinity);
   params_ = cfg_.contact;
   if (stage_ == Stage::compress_1d) params_.particle.friction = cfg_.prepare_friction;
   try {
@@ -620,11 +629,6 @@ void Simulation::restore(const std::string& bytes, const std::string& source) {
 void Simulation::check_records(const std::string& source) const {
   const auto refuse = [&](const std::string& what) {
     throw checkpoint_error("checkpoint '" + source + "': inconsistent records: " + what);
-  };
-  const auto number = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return std::string(text);
   };
   const std::size_t n = r_.size();
   const std::vector<Vec>* per_particle[] = {&x_, &v_, &w_, &f_, &t_, &x_ref_, &fw_};

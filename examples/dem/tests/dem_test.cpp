@@ -92,6 +92,45 @@ TEST(Config, CrossKeyChecksNameTheKey) {
   EXPECT_NE(config_error_of(c).find("key 'load.confining_stress'"), std::string::npos);
 }
 
+TEST(Config, NoBondFormsOutsideTheStabilityField) {
+  Config c;
+  c.pore_pressure = 1e6;  // below P_eq(278 K, 0 wt%) = 4.18 MPa: L = 0
+  const std::string message = config_error_of(c);
+  EXPECT_NE(message.find("config: no hydrate bond can form at keys 'hydrate.temperature' = 278 K, "
+                         "'hydrate.pore_pressure' = 1e+06 Pa, 'hydrate.salinity' = 0 wt%: the stability distance L is 0 "
+                         "(outside the hydrate stability field, P <= P_eq(T, w) = 4.18 MPa)"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("set hydrate.enabled = false"), std::string::npos) << message;
+  c.hydrate = false;  // pure sand: no bond, nothing to refuse
+  EXPECT_NO_THROW(dem::validate(c));
+  Config d;
+  d.distance_factor = 0;
+  EXPECT_NE(config_error_of(d).find("'hydrate.distance_factor' = 0"), std::string::npos) << config_error_of(d);
+}
+
+TEST(Config, OutsideTheFittedRangeIsOneWarningLine) {
+  Config c;
+  c.particles = 300;
+  c.salinity = 25;  // above the most saline series (24 wt%)
+  c.temperature = 265;  // above T0(25 wt%) = 257 K: the salinity cause only
+  testing::internal::CaptureStderr();
+  Simulation s(c);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err,
+            "thmc_dem: warning: salinity_above_data: salinity w above 24 wt%, the most saline series eqs. 18-20 were "
+            "fitted on: the shift of the equilibrium line is extrapolated (keys hydrate.temperature, hydrate.salinity: "
+            "T = 265 K, w = 25 wt%)\n");
+  EXPECT_TRUE(s.fitted_range_caveats().has(thmc::Caveat::salinity_above_data));
+  EXPECT_FALSE(s.fitted_range_caveats().has(thmc::Caveat::saline_ice_branch));
+  Config quiet;
+  quiet.particles = 300;
+  testing::internal::CaptureStderr();
+  Simulation t(quiet);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_TRUE(t.fitted_range_caveats().empty());
+}
+
 // ---------------------------------------------------------------- metrics on synthetic curves
 
 TEST(Analysis, StructuralYieldFindsTheSteepestPoint) {
@@ -638,6 +677,7 @@ TEST_F(Sample, SummaryHasOnlyTheKeysOfItsTest) {
   auto j = nlohmann::ordered_json::parse(dem::read_file(dir + "/summary.json"));
   for (const char* key : {"peak_q_Pa", "peak_axial_strain", "residual_q_Pa", "e50_Pa", "confining_stress_Pa"})
     EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["fitted_range_caveats"], nlohmann::ordered_json::array());  // 278 K, 3 wt%: inside the data
   for (const char* key : {"yield_macro", "yield_micro", "yield_macro_log", "yield_micro_log", "stress_ratio",
                           "energy_residual_J", "environment_increments"})
     EXPECT_FALSE(j.contains(key)) << key;

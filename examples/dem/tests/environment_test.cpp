@@ -53,7 +53,12 @@ TEST(EnvironmentPath, BadPathsNameTheKey) {
       {"0 278 10e6 0; 1 278 9e6", "key 'environment.path' = '1 278 9e6': a point is four numbers"},
       {"0 278 10e6 0; 1 278 abc 0", "'abc' is not a number"},
       {"0 278 10e6 0; 0 278 9e6 0", "key 'environment.path' = '0 278 9e6 0': times must increase"},
-      {"0 278 10e6 0; 1 278 -1 0", "P must be > 0 Pa"},
+      {"0 278 10e6 0; 1 278 -1 0", "P = -1 Pa must be >= 1000 Pa"},
+      // input no user can mean: the library's domain, naming the likely unit
+      {"0 278 10e6 0; 1 5 9e6 0", "key 'environment.path' = '1 5 9e6 0': T = 5 K must be >= 100 K: far colder than "
+                                  "any condition of the model; a temperature in degrees C or F?"},
+      {"0 278 10e6 0; 1 278 9 0", "P = 9 Pa must be >= 1000 Pa: below any hydrate's stability (2.2 MPa at 273 K); a "
+                                  "pressure in MPa or bar?"},
       {"0 278 10e6 0; 1 278 9e6 30", "w must be in [0, 26.4] wt%"},
       {"0 290 10e6 0; 1 278 9e6 0", "the path must start where the bonds form: T = 278 K"},
   };
@@ -64,8 +69,8 @@ TEST(EnvironmentPath, BadPathsNameTheKey) {
   Config c = env_config("0 278 10e6 0; 1 278 3e6 0");
   c.env_stress_control = "total";
   c.env_stress = 8e6;
-  EXPECT_NE(error_of(c).find("key 'environment.stress' = '8000000': a total stress must exceed the path's largest "
-                             "pore pressure, 10000000 Pa"),
+  EXPECT_NE(error_of(c).find("key 'environment.stress' = '8e+06': a total stress must exceed the path's largest "
+                             "pore pressure, 1e+07 Pa"),
             std::string::npos)
       << error_of(c);
   Config d;

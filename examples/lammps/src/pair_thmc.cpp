@@ -397,11 +397,24 @@ thmc::HydrateProperties<double> PairThmc::hydrate(const thmc::Environment<double
   try {
     thmc::HydrateOptions<double> options{};
     options.normalisation = normalisation;
-    return thmc::hydrate_properties(env, options);
+    const thmc::HydrateProperties<double> h = thmc::hydrate_properties(env, options);
+    caveats_met |= thmc::domain::caveats(env);
+    return h;
   } catch (const std::exception &e) {
     error->one(FLERR, std::string("pair thmc: ") + e.what());
   }
   return {};
+}
+
+void PairThmc::report_caveats() {
+  const unsigned local = caveats_met.bits();
+  unsigned all = 0;
+  MPI_Allreduce(&local, &all, 1, MPI_UNSIGNED, MPI_BOR, world);
+  caveats_met = thmc::Caveats{};
+  caveat_log.first_seen(thmc::Caveats::from_bits(all)).for_each([&](thmc::Caveat c) {
+    if (comm->me == 0)
+      error->warning(FLERR, fmt::format("pair thmc: {}: {}", thmc::to_string(c), thmc::domain::explain(c)));
+  });
 }
 
 long long PairThmc::form_bonds(int groupbit) {
@@ -442,6 +455,7 @@ long long PairThmc::form_bonds(int groupbit) {
   }
   double total = 0.0;
   MPI_Allreduce(&formed, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  report_caveats();
   if (comm->me == 0)
     utils::logmesg(lmp, fmt::format("pair thmc: {} bonds formed at step {}\n", static_cast<long long>(total),
                                     update->ntimestep));
@@ -510,6 +524,7 @@ void PairThmc::update_bonds() {
       std::memcpy(slot, &s, sizeof(State));
     }
   }
+  report_caveats();
 }
 
 // Ghost copies of the per-atom environment are refreshed before they are used, so that a bond

@@ -25,6 +25,7 @@
 #include <thmc/bond.hpp>
 #include <thmc/compositions.hpp>
 #include <thmc/host.hpp>
+#include <thmc/hydrate/caveats.hpp>
 
 namespace LAMMPS_NS {
 
@@ -176,6 +177,11 @@ class PairThmc : public Pair {
   thmc::Environment<double> global_environment();
   thmc::Environment<double> pair_environment(int i, int j, const thmc::Environment<double> &global);
   thmc::HydrateProperties<double> hydrate(const thmc::Environment<double> &env);
+  /// Caveats (thmc/hydrate/caveats.hpp) of the environments hydrate() saw since the last report.
+  thmc::Caveats caveats_met;
+  thmc::CaveatLog caveat_log;
+  /// Collective: one warning from rank 0 per cause first met on any rank.
+  void report_caveats();
   void update_bonds();
   int find_history(int i, int j, State &state);
 

@@ -183,6 +183,16 @@ set_tests_properties(${_t}refuses_celsius PROPERTIES ENVIRONMENT "${_mpi_env}"
 set_tests_properties(${_t}refuses_megapascal PROPERTIES ENVIRONMENT "${_mpi_env}"
                      PASS_REGULAR_EXPRESSION "ERROR: pair_style thmc environment: P = 10 Pa: must be >= 1000 Pa: below any hydrate's stability .2.2 MPa at 273 K.; a pressure in MPa or bar")
 
+# 2e. A possible environment outside the data the correlations were fitted on (docs/physics.md
+#     17): answered, with one LAMMPS warning per cause (here the hydrate-ice branch of a saline pore
+#     water, 268 K < T0(3 wt%) = 272.15 K), not one per bond or step.
+add_test(NAME ${_t}warns_fitted_range
+         COMMAND ${_lmp} -in ${_deck} -log none -var environment "268.0 10.0e6 3.0" -var steps 20
+                 -var out ${_runs}/fitted_range.txt -var csv ${_runs}/fitted_range.csv ${_lmp_args})
+set_tests_properties(${_t}warns_fitted_range PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "WARNING: pair thmc: saline_ice_branch: temperature T below the kink T0.w. of a saline pore water"
+                     FAIL_REGULAR_EXPRESSION "ERROR|saline_ice_branch.*saline_ice_branch")
+
 # 3. Restart files that this build cannot continue: the restart of test 2, altered as another build
 #    (contact state of another size, feature composition, layout or parameter table), an older pair
 #    thmc (no layout record; settings of format 2, before the library's fingerprint) or damage (another history length in fix neigh/history) would write it.

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "thmc/error.hpp"
+#include "thmc/hydrate/caveats.hpp"
 
 namespace thmc_py {
 
@@ -95,6 +96,9 @@ inline std::string number(double x) { return std::string(py::repr(py::float_(x))
 
 /// Registers thmc.InvalidArgument and the translators (module init only).
 void register_errors(py::module_& m);
+/// One thmc.FittedRangeWarning per caveat (its name and thmc::domain::explain); raises if a warnings
+/// filter turned it into an error.
+void warn_fitted_range(thmc::Caveats caveats);
 
 // ---- enums ------------------------------------------------------------------------------------
 
@@ -358,6 +362,21 @@ py::object map_reals(const std::array<py::handle, N>& objects, const std::array<
     o[i] = f(x);
   });
   return finish(out, b.scalar());
+}
+
+/// map_reals over operands that include an environment: x[t] the temperature T [K] (t = N: none)
+/// and x[w] the salinity w [wt%]; after the map, one thmc.FittedRangeWarning per cause found.
+template <std::size_t N, class F>
+py::object map_environment(const std::array<py::handle, N>& objects, const std::array<const char*, N>& names,
+                           std::size_t t, std::size_t w, F&& f) {
+  thmc::Caveats found;
+  py::object out = map_reals<N>(objects, names, [&](const std::array<double, N>& x) {
+    const double r = f(x);
+    found |= thmc::domain::caveats(t < N ? x[t] : std::numeric_limits<double>::infinity(), x[w]);
+    return r;
+  });
+  warn_fitted_range(found);
+  return out;
 }
 
 // ---- module parts (one translation unit each) ----------------------------------------------------

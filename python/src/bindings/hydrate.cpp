@@ -47,7 +47,7 @@ void init_hydrate(py::module_& m) {
   m.def(
       "salinity_factor",
       [](ArrayLike w) {
-        return map_reals<1>({w}, A{"w"}, [](const std::array<double, 1>& x) { return thmc::salinity_factor(x[0]); });
+        return map_environment<1>({w}, A{"w"}, 1, 0, [](const std::array<double, 1>& x) { return thmc::salinity_factor(x[0]); });
       },
       doc("Salinity factor f(w) = 1 + 0.00253 (w/w0) + 0.00059 (w/w0)^2 [-] (eqs. 19/20), w0 = 3 wt%.",
           "w: salinity [wt% NaCl], 0 to 26.4.")
@@ -56,7 +56,7 @@ void init_hydrate(py::module_& m) {
   m.def(
       "kink_temperature",
       [](ArrayLike w) {
-        return map_reals<1>({w}, A{"w"}, [](const std::array<double, 1>& x) { return thmc::kink_temperature(x[0]); });
+        return map_environment<1>({w}, A{"w"}, 1, 0, [](const std::array<double, 1>& x) { return thmc::kink_temperature(x[0]); });
       },
       doc("Kink temperature T0(w) = 273 K / f(w) [K] where the two branches of eq. 18 meet (docs/physics.md 6).",
           "w: salinity [wt% NaCl], 0 to 26.4.")
@@ -66,10 +66,10 @@ void init_hydrate(py::module_& m) {
       "equilibrium_pressure",
       [](ArrayLike T, ArrayLike w, OptionArg curve) {
         if (parse_enum<EquilibriumCurve>(curve, "curve") == EquilibriumCurve::moridis)
-          return map_reals<2>({T, w}, A2{"T", "w"}, [](const std::array<double, 2>& x) {
+          return map_environment<2>({T, w}, A2{"T", "w"}, 0, 1, [](const std::array<double, 2>& x) {
             return thmc::equilibrium_pressure<thmc::MoridisCurve>(x[0], x[1]);
           });
-        return map_reals<2>({T, w}, A2{"T", "w"},
+        return map_environment<2>({T, w}, A2{"T", "w"}, 0, 1,
                             [](const std::array<double, 2>& x) { return thmc::equilibrium_pressure(x[0], x[1]); });
       },
       doc("Hydrate equilibrium pressure P_eq(T, w) [Pa] (eqs. 15/18, branches as corrected in docs/physics.md 6).",
@@ -81,10 +81,10 @@ void init_hydrate(py::module_& m) {
       "equilibrium_temperature",
       [](ArrayLike P, ArrayLike w, OptionArg curve) {
         if (parse_enum<EquilibriumCurve>(curve, "curve") == EquilibriumCurve::moridis)
-          return map_reals<2>({P, w}, A2{"P", "w"}, [](const std::array<double, 2>& x) {
+          return map_environment<2>({P, w}, A2{"P", "w"}, 2, 1, [](const std::array<double, 2>& x) {
             return thmc::equilibrium_temperature<thmc::MoridisCurve>(x[0], x[1]);
           });
-        return map_reals<2>({P, w}, A2{"P", "w"},
+        return map_environment<2>({P, w}, A2{"P", "w"}, 2, 1,
                             [](const std::array<double, 2>& x) { return thmc::equilibrium_temperature(x[0], x[1]); });
       },
       doc("Hydrate equilibrium temperature T_eq(P, w) [K]: the inverse of equilibrium_pressure (eq. 18).",
@@ -96,7 +96,7 @@ void init_hydrate(py::module_& m) {
   m.def(
       "zone_boundary_pressure",
       [](ArrayLike T, ArrayLike w) {
-        return map_reals<2>({T, w}, A2{"T", "w"},
+        return map_environment<2>({T, w}, A2{"T", "w"}, 0, 1,
                             [](const std::array<double, 2>& x) { return thmc::zone_boundary_pressure(x[0], x[1]); });
       },
       doc("Pressure on the Zone I / Zone II boundary (the bisector of the kink of eq. 18) at T [K] [Pa]; inside "
@@ -107,12 +107,15 @@ void init_hydrate(py::module_& m) {
   m.def(
       "stability_zone",
       [](ArrayLike T, ArrayLike P, ArrayLike w) {
+        thmc::Caveats found;
         const Broadcast<3> b = broadcast_reals<3>({T, P, w}, A3{"T", "P", "w"});
         py::array_t<std::int8_t> zone = output<std::int8_t>(b.shape());
         std::int8_t* z = zone.mutable_data();
         b.run([&](ssize i, const std::array<const char*, 3>& p) {
           z[i] = static_cast<std::int8_t>(thmc::stability_zone(load(p[0]), load(p[1]), load(p[2])));
+          found |= thmc::domain::caveats(load(p[0]), load(p[2]));
         });
+        warn_fitted_range(found);
         return finish_enum<thmc::Zone>(zone, b.scalar());
       },
       doc("Stability zone of (T, P, w) (eqs. 21/22): thmc.Zone.III where P <= P_eq, else I or II by the nearer "
@@ -124,6 +127,7 @@ void init_hydrate(py::module_& m) {
       "stability",
       [](ArrayLike T, ArrayLike P, ArrayLike w, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
+        thmc::Caveats found;
         const Broadcast<3> b = broadcast_reals<3>({T, P, w}, A3{"T", "P", "w"});
         py::array_t<double> distance = output<double>(b.shape());
         py::array_t<std::int8_t> zone = output<std::int8_t>(b.shape());
@@ -133,7 +137,9 @@ void init_hydrate(py::module_& m) {
           const thmc::Stability<double> s = thmc::stability(load(p[0]), load(p[1]), load(p[2]), n);
           L[i] = s.distance;
           z[i] = static_cast<std::int8_t>(s.zone);
+          found |= thmc::domain::caveats(load(p[0]), load(p[2]));
         });
+        warn_fitted_range(found);
         return make_result("Stability", finish(distance, b.scalar()), finish_enum<thmc::Zone>(zone, b.scalar()));
       },
       doc("Stability distance L [-] and zone (eqs. 21/22) as thmc.Stability(distance, zone).",
@@ -145,7 +151,7 @@ void init_hydrate(py::module_& m) {
       "stability_distance",
       [](ArrayLike T, ArrayLike P, ArrayLike w, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
-        return map_reals<3>({T, P, w}, A3{"T", "P", "w"}, [n](const std::array<double, 3>& x) {
+        return map_environment<3>({T, P, w}, A3{"T", "P", "w"}, 0, 2, [n](const std::array<double, 3>& x) {
           return thmc::stability_distance(x[0], x[1], x[2], n);
         });
       },
@@ -179,7 +185,7 @@ void init_hydrate(py::module_& m) {
       "compressive_strength",
       [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
-        return map_reals<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"}, [n](const std::array<double, 4>& x) {
+        return map_environment<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"}, 0, 2, [n](const std::array<double, 4>& x) {
           return thmc::compressive_strength(x[0], x[1], x[2], x[3], n);
         });
       },
@@ -192,7 +198,7 @@ void init_hydrate(py::module_& m) {
       "tensile_strength",
       [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
-        return map_reals<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"}, [n](const std::array<double, 4>& x) {
+        return map_environment<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"}, 0, 2, [n](const std::array<double, 4>& x) {
           return thmc::tensile_strength(x[0], x[1], x[2], x[3], n);
         });
       },
@@ -206,6 +212,7 @@ void init_hydrate(py::module_& m) {
       [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation, OptionArg solver) {
         const auto n = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         const auto how = parse_enum<thmc::TensileSolver>(solver, "solver");
+        thmc::Caveats found;
         const Broadcast<4> b = broadcast_reals<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"});
         auto strength = output<double>(b.shape());
         auto stress = output<double>(b.shape());
@@ -224,7 +231,9 @@ void init_hydrate(py::module_& m) {
           z[i] = static_cast<std::int8_t>(r.zone);
           it[i] = r.iterations;
           ok[i] = static_cast<std::int8_t>(r.status);
+          found |= thmc::domain::caveats(load(p[0]), load(p[2]));
         });
+        warn_fitted_range(found);
         const bool sc = b.scalar();
         return make_result("TensileSolution", finish(strength, sc), finish(stress, sc),
                            finish_enum<thmc::Zone>(zone, sc), finish(iterations, sc),
@@ -355,6 +364,7 @@ void init_hydrate(py::module_& m) {
         options.normalisation = parse_enum<thmc::Normalisation>(normalisation, "normalisation");
         options.size_effect = parse_size_effect(size_effect);
         options.tensile_solver = parse_enum<thmc::TensileSolver>(tensile_solver, "tensile_solver");
+        thmc::Caveats found;
         const Broadcast<4> b = broadcast_reals<4>({T, P, w, bond_volume}, A4{"T", "P", "w", "bond_volume"});
         auto E = output<double>(b.shape());
         auto sc = output<double>(b.shape());
@@ -371,7 +381,9 @@ void init_hydrate(py::module_& m) {
           t[i] = h.tensile_strength;
           l[i] = h.stability_distance;
           z[i] = static_cast<std::int8_t>(h.zone);
+          found |= thmc::domain::caveats(env);
         });
+        warn_fitted_range(found);
         const bool s = b.scalar();
         return make_result("HydrateProperties", finish(E, s), finish(sc, s), finish(st, s), finish(L, s),
                            finish_enum<thmc::Zone>(zone, s));

@@ -14,6 +14,7 @@ namespace thmc_py {
 namespace {
 
 PyObject* invalid_argument_type = nullptr;  // thmc.InvalidArgument, kept for the module's lifetime
+PyObject* fitted_range_warning_type = nullptr;  // thmc.FittedRangeWarning, kept for the module's lifetime
 
 void raise_invalid(const std::string& message, const std::string& parameter, bool has_value, double value,
                    py::object index) {
@@ -36,6 +37,15 @@ void register_errors(py::module_& m) {
       PyExc_ValueError, nullptr);
   if (invalid_argument_type == nullptr) throw py::error_already_set();
   m.attr("InvalidArgument") = py::handle(invalid_argument_type);
+  fitted_range_warning_type = PyErr_NewExceptionWithDoc(
+      "thmc.FittedRangeWarning",
+      "An accepted input outside the data the correlations were fitted on (a UserWarning; docs/physics.md 17). "
+      "One warning per cause and call site (Python's default filter); the message names the cause "
+      "(thmc.Caveat) and says what is extrapolated. Silence it with warnings.simplefilter('ignore', "
+      "thmc.FittedRangeWarning), or make it an error with 'error'.",
+      PyExc_UserWarning, nullptr);
+  if (fitted_range_warning_type == nullptr) throw py::error_already_set();
+  m.attr("FittedRangeWarning") = py::handle(fitted_range_warning_type);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -50,6 +60,13 @@ void register_errors(py::module_& m) {
     } catch (const thmc::invalid_argument& e) {
       raise_invalid(e.what(), e.parameter(), true, static_cast<double>(e.value()), py::none());
     }
+  });
+}
+
+void warn_fitted_range(thmc::Caveats caveats) {
+  caveats.for_each([](thmc::Caveat c) {
+    const std::string message = std::string("thmc: ") + thmc::to_string(c) + ": " + thmc::domain::explain(c);
+    if (PyErr_WarnEx(fitted_range_warning_type, message.c_str(), 1) < 0) throw py::error_already_set();
   });
 }
 
@@ -84,6 +101,7 @@ void init_enums(py::module_& m) {
   add_enum<thmc::math::RootStatus>(m);
   add_enum<thmc::RadiusMultiplierStatus>(m);
   add_enum<EquilibriumCurve>(m);
+  add_enum<thmc::Caveat>(m);
 }
 
 // ---- result types -------------------------------------------------------------------------------

@@ -21,6 +21,9 @@ class InvalidArgument(ValueError):
     value: Optional[float]
     index: Optional[Tuple[int, ...]]
 
+class FittedRangeWarning(UserWarning):
+    """An accepted input outside the data the correlations were fitted on (docs/physics.md 17)."""
+
 # ---- enums (arrays of them are int8 codes) ----
 class Zone(enum.IntEnum):
     I = 0
@@ -68,6 +71,10 @@ class RadiusMultiplierStatus(enum.IntEnum):
     resolution_limit = 2
     max_iterations = 3
     unreachable = 4
+
+class Caveat(enum.IntEnum):
+    salinity_above_data = 0
+    saline_ice_branch = 1
 
 class EquilibriumCurve(enum.IntEnum):
     paper = 0
