@@ -3,6 +3,7 @@
 #include <thmc/compositions.hpp>
 #include <thmc/describe.hpp>
 #include <thmc/host.hpp>
+#include <thmc/hydrate.hpp>
 #include <thmc/law.hpp>
 
 #include <gtest/gtest.h>
@@ -496,3 +497,39 @@ TEST(ParameterTables, ContactParametersNameEachPartsFields) {
 }
 
 }  // namespace
+
+// The records a host reads and writes beside the state (the environment, the hydrate properties,
+// a contact's stiffnesses) are described too: every member once, in declaration order, with its
+// unit; no byte of the record is left out but padding.
+template <class Record>
+void expect_described(const std::vector<std::string>& names, const std::vector<std::string>& units) {
+  Record r{};
+  const auto fields = walk(r);
+  std::vector<std::string> got_names, got_units;
+  std::size_t covered = 0, last_end = 0;
+  for (const Field& f : fields) {
+    got_names.push_back(f.name);
+    EXPECT_GE(f.offset, last_end) << f.name << ": not in declaration order";
+    last_end = f.offset + f.size;
+    covered += f.size;
+  }
+  thmc::for_each_field(r, [&](const thmc::FieldInfo& f, const auto&) { got_units.emplace_back(f.unit); });
+  EXPECT_EQ(got_names, names);
+  EXPECT_EQ(got_units, units);
+  EXPECT_LE(sizeof(Record) - covered, sizeof(double) - 1) << "more than padding undescribed";
+}
+
+TEST(RecordDescription, EnvironmentHydratePropertiesAndStiffness) {
+  expect_described<thmc::Environment<double>>({"temperature", "pore_pressure", "salinity"}, {"K", "Pa", "wt%"});
+  expect_described<thmc::HydrateProperties<double>>(
+      {"youngs_modulus", "compressive_strength", "tensile_strength", "stability_distance", "zone"},
+      {"Pa", "Pa", "Pa", "", ""});
+  expect_described<thmc::ContactStiffness<float>>({"normal", "shear", "rolling", "twisting"},
+                                                  {"N/m", "N/m", "N m/rad", "N m/rad"});
+  int zone_codes = -1;
+  const thmc::HydrateProperties<double> h{};
+  thmc::for_each_field(h, [&](const thmc::FieldInfo& f, const auto&) {
+    if (std::string(f.name) == "zone") zone_codes = f.codes;
+  });
+  EXPECT_EQ(zone_codes, 3);
+}

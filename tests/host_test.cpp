@@ -369,12 +369,13 @@ TEST(ValidateState, RejectsOutOfRangeCodes) {
   std::memcpy(static_cast<void*>(&t.bond_status), &seven, sizeof seven);
   thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond_status", "must be a code from 0 to 2");
   t = s;
-  const int three = 3, four = 4, minus_one = -1;
-  static_assert(sizeof t.failure_side == sizeof(int), "FailureSide is an int");
+  const thmc::Code three = 3, four = 4, all_ones = 255;  // 255: a -1 written as a signed byte
+  static_assert(sizeof t.failure_side == sizeof(thmc::Code), "FailureSide is one byte (thmc::Code)");
+  static_assert(sizeof t.failure_term == sizeof(thmc::Code), "FailureTerm is one byte (thmc::Code)");
   std::memcpy(static_cast<void*>(&t.failure_side), &three, sizeof three);
   thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.failure_side", "must be a code from 0 to 1");
   t = s;
-  std::memcpy(static_cast<void*>(&t.failure_side), &minus_one, sizeof minus_one);
+  std::memcpy(static_cast<void*>(&t.failure_side), &all_ones, sizeof all_ones);
   thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.failure_side", "must be a code from 0 to 1");
   t = s;
   std::memcpy(static_cast<void*>(&t.failure_term), &four, sizeof four);

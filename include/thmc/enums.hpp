@@ -13,12 +13,17 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "thmc/error.hpp"
 
 namespace thmc {
+
+/// How every enum of the library is stored (in states, results and Python arrays): one unsigned
+/// byte, codes 0 .. enum_count - 1.
+using Code = std::uint8_t;
 
 /// One named value of an enum.
 template <class E>

@@ -40,7 +40,7 @@ def test_shape_3x1_with_4_gives_3x4():
     k = thmc.bond_stiffness(3e8, 0.3, np.array([[1e-4], [2e-4], [3e-4]]), 1e-4, np.array([0, 1, 2, 3]) * 1e-6, 0.9)
     assert all(v.shape == (3, 4) for v in k)
     h = thmc.hydrate_properties(T, P, 3.0)
-    assert all(np.shape(v) == (3, 4) for v in h) and h.zone.dtype == np.int8
+    assert all(np.shape(v) == (3, 4) for v in h) and h.zone.dtype == np.uint8
 
 
 def test_float32_and_integer_inputs_compute_in_float64():
@@ -116,7 +116,7 @@ def test_enum_arguments_accept_members_and_case_insensitive_names():
     with pytest.raises(TypeError):
         thmc.stability_distance(278.0, 10e6, 0.0, 2)
     zones = thmc.stability_zone(278.0, [1e6, 1e7], 0.0)
-    assert zones.dtype == np.int8 and list(zones == thmc.Zone.III) == [True, False]
+    assert zones.dtype == np.uint8 and list(zones == thmc.Zone.III) == [True, False]
     assert [thmc.Zone(z) for z in zones] == [thmc.Zone.III, thmc.Zone.I]
     assert int(thmc.BondStatus.broken) == 2 and thmc.FailureSide.compression == 1
 

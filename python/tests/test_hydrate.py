@@ -252,3 +252,15 @@ def test_equilibrium_and_properties_equal_scalar_cpp_calls():
     Tm = np.linspace(190.0, 305.0, 50)
     assert list(thmc.equilibrium_pressure(Tm, 0.0, curve="moridis")) == [
         _core._scalar.equilibrium_pressure_moridis(t, 0.0) for t in Tm]
+
+
+def test_the_default_size_effect_is_the_papers_constant():
+    """One value, thmc.paper_alpha_s = 30 (eq. 23), behind every default alpha_s."""
+    assert thmc.paper_alpha_s == 30.0
+    L = thmc.stability_distance(278.0, 10e6, 3.0)
+    assert thmc.compressive_strength(278.0, 10e6, 3.0) == pytest.approx(30.0 * 69.38e6 * L, rel=1e-14)
+    assert thmc.SizeEffect().alpha == thmc.constant_size_effect().alpha == thmc.paper_alpha_s
+    h = thmc.hydrate_properties(278.0, 10e6, 3.0)
+    assert h.compressive_strength == thmc.compressive_strength(278.0, 10e6, 3.0)
+    assert thmc.HydrateProperties._fields == (
+        "youngs_modulus", "compressive_strength", "tensile_strength", "stability_distance", "zone")

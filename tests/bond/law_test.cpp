@@ -356,6 +356,9 @@ TEST(ContactLaw, SwitchedOffFeaturesTakeNoSpace) {
   // Each of rolling and twisting adds its particle and bond histories, and nothing else.
   EXPECT_EQ(sizeof(ContactState<double, f::full>) - sizeof(ContactState<double, f::bond>), 2 * vec + 2 * real);
   EXPECT_EQ(sizeof(ContactState<double, f::all>) - sizeof(ContactState<double, f::full>), real);
+  // The bond's three codes (status, failure side and term) are one byte each and share one word.
+  static_assert(sizeof(thmc::BondStatus) == 1 && sizeof(thmc::FailureSide) == 1 && sizeof(thmc::FailureTerm) == 1);
+  EXPECT_EQ(sizeof(ContactState<double, f::bond>), 144u);
   static_assert(std::is_trivially_copyable_v<ContactState<double, f::all>>);
   static_assert(std::is_trivially_copyable_v<ContactState<float, f::full>>);
 }

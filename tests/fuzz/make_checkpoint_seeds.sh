@@ -8,7 +8,8 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 dem="$root/build/fuzz/dem/thmc_dem"
 out="$root/tests/fuzz/corpus/fuzz_dem_checkpoint"
-[ -x "$dem" ] || { echo "make_checkpoint_seeds.sh: build it first (tests/fuzz/run.sh --build-only)" >&2; exit 1; }
+[ -d "$root/build/fuzz" ] || { echo "make_checkpoint_seeds.sh: configure it first (tests/fuzz/run.sh --build-only)" >&2; exit 1; }
+cmake --build "$root/build/fuzz" --target thmc_dem -j2 > /dev/null  # the seeds must be this tree's format
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 scene=(test=ic sample.particles=12 hydrate.saturation=0.2 output.progress_interval=0)

@@ -48,7 +48,7 @@ struct Config {
   std::string normalisation = "geometric"; ///< geometric | published | exact (reading of eqs. 21/22)
   double saturation = 0.40;                ///< target S_MH (-), lambda is solved from it
   std::string size_effect = "constant";    ///< constant | weibull (alpha_s of each bond from its volume, eq. 24)
-  double alpha_s = 30.0;                   ///< size-effect factor of eq. 23 when size_effect = constant (-)
+  double alpha_s = thmc::paper_alpha_s;    ///< size-effect factor of eq. 23 when size_effect = constant (-)
   double weibull_modulus = 5.4647173;      ///< m_w when size_effect = weibull (-); 5.46: alpha_s = 30 at 1.25e-12 m^3
   double distance_factor = 1.0;            ///< multiplies L of the chosen reading (1: as the library gives it) (-)
   // loading

@@ -377,7 +377,7 @@ std::string read_file(const std::string& path);
 ///       64       payload: scene text (u64 length + `key = value` lines), state (state_bytes()),
 ///                timers (wall and CPU seconds, for summary.json)
 namespace checkpoint_format {
-inline constexpr int version = 5;
+inline constexpr int version = 6;  // 6: one-byte codes in the contact state (thmc::Code)
 inline constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', char('0' + version)};
 inline constexpr std::size_t header_size = 64;
 inline constexpr std::uint32_t byte_order_mark = 0x01020304u;

@@ -169,7 +169,7 @@ TEST(CheckpointFormat, StateLayoutComesFromTheDescriptors) {
 TEST_F(Checkpoints, HeaderRecordsTheFormatAndTheLayout) {
   const std::string b = good_checkpoint();
   ASSERT_GT(b.size(), fmt::header_size);
-  EXPECT_EQ(std::string(b.data(), 8), "THMCDEM5");
+  EXPECT_EQ(std::string(b.data(), 8), "THMCDEM6");
   EXPECT_EQ(field<std::uint32_t>(b, fmt::header_size_at), fmt::header_size);
   EXPECT_EQ(field<std::uint64_t>(b, fmt::payload_size_at), b.size() - fmt::header_size);
   EXPECT_EQ(field<std::uint32_t>(b, fmt::payload_crc_at), fmt::crc32(b.data() + fmt::header_size, b.size() - fmt::header_size));
@@ -286,20 +286,20 @@ TEST_F(Checkpoints, ResealedInconsistentRecordsAreRefused) {
 }
 
 TEST_F(Checkpoints, OtherVersionIsRefusedAndNamed) {
-  // Breaks: the format version (an older "THMCDEM4" file, written before the energy budget's
-  // records; a newer "THMCDEM6"), the contact state of
+  // Breaks: the format version (an older "THMCDEM5" file, written before the codes of the contact
+  // state became one byte; a newer "THMCDEM7"), the contact state of
   // another feature composition (size and layout, as a build of another thmc would write), a layout
   // that differs at the same size, another record layout. Survives: each is refused with the
   // version or layout it has and the one this build expects.
   const std::string b = good_checkpoint();
   Simulation sim(base());
   std::string older = b;
-  older[7] = '4';
+  older[7] = '5';
   EXPECT_TRUE(contains(refusal(sim, older, "old.bin"),
-                       "checkpoint 'old.bin': checkpoint format version 4, expected 5"));
+                       "checkpoint 'old.bin': checkpoint format version 5, expected 6"));
   std::string newer = b;
-  newer[7] = '6';
-  EXPECT_TRUE(contains(refusal(sim, newer, "new.bin"), "checkpoint format version 6, expected 5"));
+  newer[7] = '7';
+  EXPECT_TRUE(contains(refusal(sim, newer, "new.bin"), "checkpoint format version 7, expected 6"));
 
   using Other = thmc::ContactModel<double, thmc::feature::full>::State;  // one field fewer (no E_b)
   std::string other = b;

@@ -24,11 +24,11 @@ namespace thmc {
 
 /// Side of the envelope a bond sits on: compression when 2 F_n > R_nc - R_nt (right of the
 /// ellipse centre), tension otherwise (the centre itself counts as tension).
-enum class FailureSide { tension, compression };
+enum class FailureSide : Code { tension, compression };
 
 /// The term of eq. 5 that dominates: normal when the normal force alone is at or beyond a tip
 /// (S <= 0) or no shear / moment term contributes.
-enum class FailureTerm { normal, shear, rolling, twisting };
+enum class FailureTerm : Code { normal, shear, rolling, twisting };
 
 template <>
 struct EnumTable<FailureSide> {

@@ -19,7 +19,7 @@
 
 namespace thmc {
 
-enum class BondStatus : std::uint8_t { none = 0, intact = 1, broken = 2 };
+enum class BondStatus : Code { none = 0, intact = 1, broken = 2 };
 
 template <>
 struct EnumTable<BondStatus> {

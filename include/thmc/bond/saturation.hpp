@@ -38,7 +38,7 @@ struct SaturationResult {
   std::size_t bonded_pairs;  ///< pairs that satisfy the creation rule
 };
 
-enum class RadiusMultiplierStatus {
+enum class RadiusMultiplierStatus : Code {
   converged,         ///< |S_MH(lambda) - target| <= tolerance
   inside_jump,       ///< the target lies in a jump of S_MH (the bonded set changes at lambda)
   resolution_limit,  ///< bracket at floating-point resolution, no jump: tolerance below rounding

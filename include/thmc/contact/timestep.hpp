@@ -19,6 +19,7 @@
 #include <limits>
 
 #include "thmc/config.hpp"
+#include "thmc/describe.hpp"
 
 namespace thmc {
 
@@ -29,6 +30,14 @@ struct ContactStiffness {
   Real shear;     ///< N/m
   Real rolling;   ///< N m/rad
   Real twisting;  ///< N m/rad
+
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... s) {
+    visit(FieldInfo{"normal", "N/m", Mirror::keep, "normal stiffness"}, s.normal...);
+    visit(FieldInfo{"shear", "N/m", Mirror::keep, "shear stiffness"}, s.shear...);
+    visit(FieldInfo{"rolling", "N m/rad", Mirror::keep, "rolling stiffness"}, s.rolling...);
+    visit(FieldInfo{"twisting", "N m/rad", Mirror::keep, "twisting stiffness"}, s.twisting...);
+  }
 };
 
 /// Mass (kg), moment of inertia (kg m^2) and lever to the contact point (m) of one sphere.

@@ -14,7 +14,7 @@
 namespace thmc {
 
 /// A cause for which the correlations are extrapolated, not fitted.
-enum class Caveat : std::uint8_t {
+enum class Caveat : Code {
   /// w above 24 wt%, the most saline of the six series eqs. 18-20 were fitted on (3 to 24 wt%).
   salinity_above_data,
   /// w > 0 and T < T0(w): the hydrate-ice branch of a saline equilibrium line, which the paper

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "thmc/config.hpp"
+#include "thmc/describe.hpp"
 #include "thmc/error.hpp"
 #include "thmc/hydrate/stability.hpp"
 #include "thmc/hydrate/strength.hpp"
@@ -14,19 +15,28 @@
 
 namespace thmc {
 
-/// Thermo-hydro-chemical state around a bond.
+/// Thermo-hydro-chemical state around a bond. Its bounds (refused) and fitted range (a caveat):
+/// thmc/hydrate/domain.hpp, thmc/hydrate/caveats.hpp, docs/physics.md 17.
 template <class Real>
 struct Environment {
   Real temperature;    ///< T [K]
   Real pore_pressure;  ///< P [Pa]
   Real salinity;       ///< w [wt% NaCl]
+
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... s) {
+    visit(FieldInfo{"temperature", "K", Mirror::keep, "T, in kelvin (domain: thmc::domain)"}, s.temperature...);
+    visit(FieldInfo{"pore_pressure", "Pa", Mirror::keep, "P, in pascal (domain: thmc::domain)"}, s.pore_pressure...);
+    visit(FieldInfo{"salinity", "wt%", Mirror::keep, "w, NaCl mass fraction in percent, 0 to NaCl saturation"},
+          s.salinity...);
+  }
 };
 
 /// Model choices for the hydrate properties.
 template <class Real>
 struct HydrateOptions {
   Normalisation normalisation = default_normalisation;    ///< reading of eqs. 21/22
-  SizeEffect<Real> size_effect{};                            ///< alpha_s: constant 30 by default
+  SizeEffect<Real> size_effect{};                            ///< alpha_s: constant paper_alpha_s by default
   TensileSolver tensile_solver = TensileSolver::closed_form;  ///< how eq. 23 is solved
 };
 
@@ -38,6 +48,16 @@ struct HydrateProperties {
   Real tensile_strength;      ///< sigma_t [Pa] (eq. 23)
   Real stability_distance;    ///< L [-] (eqs. 21/22)
   Zone zone;
+
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... s) {
+    visit(FieldInfo{"youngs_modulus", "Pa", Mirror::keep, "E_b = E50 (eq. 17)"}, s.youngs_modulus...);
+    visit(FieldInfo{"compressive_strength", "Pa", Mirror::keep, "sigma_c (eq. 23)"}, s.compressive_strength...);
+    visit(FieldInfo{"tensile_strength", "Pa", Mirror::keep, "sigma_t (eq. 23)"}, s.tensile_strength...);
+    visit(FieldInfo{"stability_distance", "", Mirror::keep, "L (eqs. 21/22), 0 outside the stability field"},
+          s.stability_distance...);
+    visit(FieldInfo{"zone", "", Mirror::keep, "stability zone (thmc::Zone)", int(enum_count<Zone>())}, s.zone...);
+  }
 };
 
 namespace unchecked {

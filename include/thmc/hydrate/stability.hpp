@@ -24,8 +24,8 @@
 
 namespace thmc {
 
-enum class Zone { I, II, III };
-enum class Normalisation { published, exact, geometric };
+enum class Zone : Code { I, II, III };
+enum class Normalisation : Code { published, exact, geometric };
 
 template <>
 struct EnumTable<Zone> {

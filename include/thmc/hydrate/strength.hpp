@@ -27,7 +27,7 @@ inline constexpr double hydrate_modulus_slope = 888.78e6;     ///< dE50/dL of eq
 inline constexpr double hydrate_modulus_intercept = 150.49e6;  ///< E50 at L = 0 of eq. 17 [Pa]
 
 /// How tensile_strength solves eq. 23 (all give the same s; kept selectable for benchmarks).
-enum class TensileSolver { closed_form, newton, bisection, brent };
+enum class TensileSolver : Code { closed_form, newton, bisection, brent };
 
 template <>
 struct EnumTable<TensileSolver> {

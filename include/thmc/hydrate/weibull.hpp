@@ -13,12 +13,16 @@
 
 namespace thmc {
 
-enum class SizeEffectKind { constant, weibull };
+enum class SizeEffectKind : Code { constant, weibull };
+
+/// The paper's constant size-effect factor alpha_s [-] (eq. 23, docs/physics.md 8): the default of
+/// every SizeEffect, Python argument and host key.
+inline constexpr double paper_alpha_s = 30.0;
 
 template <>
 struct EnumTable<SizeEffectKind> {
   static constexpr const char* name = "SizeEffectKind";
-  static constexpr const char* doc = "Size-effect factor alpha_s of eq. 23: a constant (paper: 30) or Weibull scaling per bond (eq. 24).";
+  static constexpr const char* doc = "Size-effect factor alpha_s of eq. 23: a constant (the paper's, thmc.paper_alpha_s = 30) or Weibull scaling per bond (eq. 24).";
   static constexpr std::array<EnumName<SizeEffectKind>, 2> values{{{"constant", SizeEffectKind::constant}, {"weibull", SizeEffectKind::weibull}}};
 };
 
@@ -49,7 +53,7 @@ THMC_HD inline Real weibull_modulus_from_ratio(Real ratio, Real reference_volume
 template <class Real>
 struct SizeEffect {
   SizeEffectKind kind = SizeEffectKind::constant;
-  Real alpha = Real(30);           ///< constant alpha_s [-] (paper: 30), used when kind == constant
+  Real alpha = Real(paper_alpha_s);  ///< constant alpha_s [-] (paper_alpha_s), used when kind == constant
   Real weibull_modulus = Real(0);  ///< m [-], used when kind == weibull
   Real reference_volume = unchecked::reference_cylinder_volume<Real>();  ///< v_ref [m^3], used when weibull
 

@@ -16,7 +16,7 @@
 
 namespace thmc::math {
 
-enum class RootStatus { converged, max_iterations, not_bracketed };
+enum class RootStatus : Code { converged, max_iterations, not_bracketed };
 
 template <class Real>
 struct RootResult {

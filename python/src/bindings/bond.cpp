@@ -399,19 +399,19 @@ void init_bond(py::module_& m) {
                               "resistances.tensile", "resistances.compressive", "resistances.bond_radius"});
         auto util = output<double>(b.shape());
         auto broken = output<bool>(b.shape());
-        auto side = output<std::int8_t>(b.shape());
-        auto term = output<std::int8_t>(b.shape());
+        auto side = output<thmc::Code>(b.shape());
+        auto term = output<thmc::Code>(b.shape());
         double* u = util.mutable_data();
         bool* br = broken.mutable_data();
-        std::int8_t *sd = side.mutable_data(), *tm = term.mutable_data();
+        thmc::Code *sd = side.mutable_data(), *tm = term.mutable_data();
         b.run([&](ssize i, const std::array<const char*, 7>& p) {
           const thmc::EnvelopeResult<double> e =
               thmc::envelope_check(load(p[0]), load(p[1]), load(p[2]), load(p[3]),
                                    thmc::BondResistances<double>{load(p[4]), load(p[5]), load(p[6])});
           u[i] = e.utilisation;
           br[i] = e.broken;
-          sd[i] = static_cast<std::int8_t>(e.side);
-          tm[i] = static_cast<std::int8_t>(e.dominant);
+          sd[i] = static_cast<thmc::Code>(e.side);
+          tm[i] = static_cast<thmc::Code>(e.dominant);
         });
         const bool sc = b.scalar();
         return make_result("EnvelopeResult", finish(util, sc), finish(broken, sc),

@@ -6,7 +6,7 @@
 //   flat fast path when every operand is C-contiguous at the full shape or a single element.
 // - Errors: thmc::invalid_argument from a checked function becomes thmc.InvalidArgument (a
 //   ValueError) carrying parameter, value and, for array input, the index of the first bad element.
-// - Enums are Python IntEnum classes (thmc.Zone, ...); arrays of them are int8 codes; arguments
+// - Enums are Python IntEnum classes (thmc.Zone, ...); arrays of them are uint8 codes; arguments
 //   accept the member or its name as a string.
 // - Multi-valued results are named tuples (thmc.BondStiffness, ...), of arrays or of scalars.
 #pragma once
@@ -343,9 +343,9 @@ py::object finish(const py::array_t<T>& out, bool scalar) {
   return py::cast(*out.data());
 }
 
-/// Enum result: int8 codes, or the IntEnum member for scalar input.
+/// Enum result: uint8 codes, or the IntEnum member for scalar input.
 template <class E>
-py::object finish_enum(const py::array_t<std::int8_t>& out, bool scalar) {
+py::object finish_enum(const py::array_t<thmc::Code>& out, bool scalar) {
   if (!scalar) return out;
   return enum_member(static_cast<E>(*out.data()));
 }

@@ -27,6 +27,8 @@ const char* default_normalisation_name() {
   return "geometric";
 }
 
+const std::string kPaperAlpha = thmc::shortest_decimal(thmc::paper_alpha_s);  // "30"
+
 const char* const kStateArgs = "T: temperature [K]; P: pore pressure [Pa]; w: salinity [wt% NaCl], 0 to 26.4.";
 
 std::string doc(const std::string& head, const std::string& tail = "") {
@@ -42,6 +44,8 @@ void init_hydrate(py::module_& m) {
   using A2 = std::array<const char*, 2>;
   using A3 = std::array<const char*, 3>;
   using A4 = std::array<const char*, 4>;
+
+  m.attr("paper_alpha_s") = thmc::paper_alpha_s;  // the default alpha_s of every argument below
 
   // ---- phase equilibrium (eqs. 15, 18-20) ----
   m.def(
@@ -109,17 +113,17 @@ void init_hydrate(py::module_& m) {
       [](ArrayLike T, ArrayLike P, ArrayLike w) {
         thmc::Caveats found;
         const Broadcast<3> b = broadcast_reals<3>({T, P, w}, A3{"T", "P", "w"});
-        py::array_t<std::int8_t> zone = output<std::int8_t>(b.shape());
-        std::int8_t* z = zone.mutable_data();
+        py::array_t<thmc::Code> zone = output<thmc::Code>(b.shape());
+        thmc::Code* z = zone.mutable_data();
         b.run([&](ssize i, const std::array<const char*, 3>& p) {
-          z[i] = static_cast<std::int8_t>(thmc::stability_zone(load(p[0]), load(p[1]), load(p[2])));
+          z[i] = static_cast<thmc::Code>(thmc::stability_zone(load(p[0]), load(p[1]), load(p[2])));
           found |= thmc::domain::caveats(load(p[0]), load(p[2]));
         });
         warn_fitted_range(found);
         return finish_enum<thmc::Zone>(zone, b.scalar());
       },
       doc("Stability zone of (T, P, w) (eqs. 21/22): thmc.Zone.III where P <= P_eq, else I or II by the nearer "
-          "boundary line. Arrays come back as int8 codes comparable with thmc.Zone members.",
+          "boundary line. Arrays come back as uint8 codes comparable with thmc.Zone members.",
           kStateArgs)
           .c_str(),
       py::arg("T"), py::arg("P"), py::arg("w"));
@@ -130,13 +134,13 @@ void init_hydrate(py::module_& m) {
         thmc::Caveats found;
         const Broadcast<3> b = broadcast_reals<3>({T, P, w}, A3{"T", "P", "w"});
         py::array_t<double> distance = output<double>(b.shape());
-        py::array_t<std::int8_t> zone = output<std::int8_t>(b.shape());
+        py::array_t<thmc::Code> zone = output<thmc::Code>(b.shape());
         double* L = distance.mutable_data();
-        std::int8_t* z = zone.mutable_data();
+        thmc::Code* z = zone.mutable_data();
         b.run([&](ssize i, const std::array<const char*, 3>& p) {
           const thmc::Stability<double> s = thmc::stability(load(p[0]), load(p[1]), load(p[2]), n);
           L[i] = s.distance;
-          z[i] = static_cast<std::int8_t>(s.zone);
+          z[i] = static_cast<thmc::Code>(s.zone);
           found |= thmc::domain::caveats(load(p[0]), load(p[2]));
         });
         warn_fitted_range(found);
@@ -190,10 +194,10 @@ void init_hydrate(py::module_& m) {
         });
       },
       doc("Bond compressive strength sigma_c = alpha_s * 69.38 MPa * L(T, P, w) [Pa] (eq. 23, first line).",
-          std::string(kStateArgs) + " alpha_s: size-effect factor [-] (paper: 30). normalisation: see "
+          std::string(kStateArgs) + " alpha_s: size-effect factor [-] (default: the paper's, " + kPaperAlpha + "). normalisation: see "
                                     "stability_distance.")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name());
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = thmc::paper_alpha_s, py::arg("normalisation") = default_normalisation_name());
   m.def(
       "tensile_strength",
       [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation) {
@@ -204,9 +208,9 @@ void init_hydrate(py::module_& m) {
       },
       doc("Bond tensile strength sigma_t = P - s [Pa] (eq. 23, second line), s solving "
           "P - s = alpha_s * 69.38 MPa * L(T, s, w); closed form (Wright omega).",
-          std::string(kStateArgs) + " alpha_s: size-effect factor [-] (paper: 30).")
+          std::string(kStateArgs) + " alpha_s: size-effect factor [-] (default: the paper's, " + kPaperAlpha + ").")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name());
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = thmc::paper_alpha_s, py::arg("normalisation") = default_normalisation_name());
   m.def(
       "solve_tensile_strength",
       [](ArrayLike T, ArrayLike P, ArrayLike w, ArrayLike alpha_s, OptionArg normalisation, OptionArg solver) {
@@ -216,21 +220,21 @@ void init_hydrate(py::module_& m) {
         const Broadcast<4> b = broadcast_reals<4>({T, P, w, alpha_s}, A4{"T", "P", "w", "alpha_s"});
         auto strength = output<double>(b.shape());
         auto stress = output<double>(b.shape());
-        auto zone = output<std::int8_t>(b.shape());
+        auto zone = output<thmc::Code>(b.shape());
         auto iterations = output<std::int32_t>(b.shape());
-        auto status = output<std::int8_t>(b.shape());
+        auto status = output<thmc::Code>(b.shape());
         double* st = strength.mutable_data();
         double* s = stress.mutable_data();
-        std::int8_t* z = zone.mutable_data();
+        thmc::Code* z = zone.mutable_data();
         std::int32_t* it = iterations.mutable_data();
-        std::int8_t* ok = status.mutable_data();
+        thmc::Code* ok = status.mutable_data();
         b.run([&](ssize i, const std::array<const char*, 4>& p) {
           const auto r = thmc::solve_tensile_strength(load(p[0]), load(p[1]), load(p[2]), load(p[3]), n, how);
           st[i] = r.tensile_strength;
           s[i] = r.failure_stress;
-          z[i] = static_cast<std::int8_t>(r.zone);
+          z[i] = static_cast<thmc::Code>(r.zone);
           it[i] = r.iterations;
-          ok[i] = static_cast<std::int8_t>(r.status);
+          ok[i] = static_cast<thmc::Code>(r.status);
           found |= thmc::domain::caveats(load(p[0]), load(p[2]));
         });
         warn_fitted_range(found);
@@ -244,7 +248,7 @@ void init_hydrate(py::module_& m) {
           std::string(kStateArgs) + " alpha_s [-]; solver: 'closed_form' (default), 'newton', 'bisection' or "
                                     "'brent'.")
           .c_str(),
-      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = 30.0, py::arg("normalisation") = default_normalisation_name(),
+      py::arg("T"), py::arg("P"), py::arg("w"), py::arg("alpha_s") = thmc::paper_alpha_s, py::arg("normalisation") = default_normalisation_name(),
       py::arg("solver") = "closed_form");
   m.def(
       "wright_omega",
@@ -283,9 +287,10 @@ void init_hydrate(py::module_& m) {
       py::arg("ratio"), py::arg("reference_volume"), py::arg("volume"));
 
   py::class_<SizeEffect>(m, "SizeEffect",
-                         "Size-effect factor alpha_s of eq. 23: constant (paper: 30) or Weibull scaling per bond, "
-                         "alpha_s = (v_ref / v_bond)^(1/m) (eq. 24). Build with constant_size_effect() or "
-                         "weibull_size_effect().")
+                         ("Size-effect factor alpha_s of eq. 23: constant (the paper's " + kPaperAlpha +
+                          ") or Weibull scaling per bond, alpha_s = (v_ref / v_bond)^(1/m) (eq. 24). Build with "
+                          "constant_size_effect() or weibull_size_effect().")
+                             .c_str())
       .def(py::init([](OptionArg kind, double alpha, double weibull_modulus, double reference_volume) {
              SizeEffect e;
              e.kind = parse_enum<thmc::SizeEffectKind>(kind, "size_effect.kind");
@@ -302,7 +307,7 @@ void init_hydrate(py::module_& m) {
           "kind", [](const SizeEffect& e) { return enum_member(e.kind); },
           [](SizeEffect& e, OptionArg kind) { e.kind = parse_enum<thmc::SizeEffectKind>(kind, "size_effect.kind"); },
           "thmc.SizeEffectKind: constant or weibull")
-      .def_readwrite("alpha", &SizeEffect::alpha, "constant alpha_s [-] (paper: 30), used when kind is constant")
+      .def_readwrite("alpha", &SizeEffect::alpha, ("constant alpha_s [-] (default: the paper's, " + kPaperAlpha + "), used when kind is constant").c_str())
       .def_readwrite("weibull_modulus", &SizeEffect::weibull_modulus, "Weibull modulus m [-], used when weibull")
       .def_readwrite("reference_volume", &SizeEffect::reference_volume,
                      "reference volume v_ref [m^3] (default: the 50 x 75 mm cylinder), used when weibull")
@@ -334,7 +339,7 @@ void init_hydrate(py::module_& m) {
             return e;
           }));
   m.def("constant_size_effect", [](double alpha) { return thmc::constant_size_effect(alpha); },
-        "The paper's constant size effect, alpha_s = alpha [-] (eq. 23).", py::arg("alpha") = 30.0);
+        "The paper's constant size effect, alpha_s = alpha [-] (eq. 23).", py::arg("alpha") = thmc::paper_alpha_s);
   m.def(
       "weibull_size_effect",
       [](double weibull_modulus, double reference_volume) {
@@ -351,7 +356,7 @@ void init_hydrate(py::module_& m) {
       },
       doc("Size-effect factor alpha_s [-] of a bond of volume bond_volume [m^3] (eq. 24; the volume is ignored "
           "for a constant size effect).",
-          "size_effect: a thmc.SizeEffect, a number (constant alpha_s) or None (constant 30).")
+          "size_effect: a thmc.SizeEffect, a number (constant alpha_s) or None (constant " + kPaperAlpha + ").")
           .c_str(),
       py::arg("size_effect"), py::arg("bond_volume") = 0.0);
 
@@ -370,9 +375,9 @@ void init_hydrate(py::module_& m) {
         auto sc = output<double>(b.shape());
         auto st = output<double>(b.shape());
         auto L = output<double>(b.shape());
-        auto zone = output<std::int8_t>(b.shape());
+        auto zone = output<thmc::Code>(b.shape());
         double *e = E.mutable_data(), *c = sc.mutable_data(), *t = st.mutable_data(), *l = L.mutable_data();
-        std::int8_t* z = zone.mutable_data();
+        thmc::Code* z = zone.mutable_data();
         b.run([&](ssize i, const std::array<const char*, 4>& p) {
           const thmc::Environment<double> env{load(p[0]), load(p[1]), load(p[2])};
           const thmc::HydrateProperties<double> h = thmc::hydrate_properties(env, options, load(p[3]));
@@ -380,7 +385,7 @@ void init_hydrate(py::module_& m) {
           c[i] = h.compressive_strength;
           t[i] = h.tensile_strength;
           l[i] = h.stability_distance;
-          z[i] = static_cast<std::int8_t>(h.zone);
+          z[i] = static_cast<thmc::Code>(h.zone);
           found |= thmc::domain::caveats(env);
         });
         warn_fitted_range(found);
@@ -393,7 +398,7 @@ void init_hydrate(py::module_& m) {
           "stability_distance L [-], zone). Outside the stability field both strengths are 0 and E_b = E50(0).",
           std::string(kStateArgs) +
               " normalisation: see stability_distance. size_effect: thmc.SizeEffect, a number (constant alpha_s) "
-              "or None (constant 30). tensile_solver: see solve_tensile_strength. bond_volume [m^3]: needed (> 0) "
+              "or None (constant " + kPaperAlpha + "). tensile_solver: see solve_tensile_strength. bond_volume [m^3]: needed (> 0) "
               "for a Weibull size effect only.")
           .c_str(),
       py::arg("T"), py::arg("P"), py::arg("w"), py::arg("normalisation") = default_normalisation_name(),

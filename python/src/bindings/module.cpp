@@ -6,6 +6,8 @@
 #include "descriptors.hpp"
 #include "enums.hpp"
 #include "thmc/config.hpp"
+#include "thmc/contact/timestep.hpp"
+#include "thmc/hydrate/properties.hpp"
 
 namespace thmc_py {
 
@@ -125,6 +127,21 @@ py::object make_result_type(py::module_& m, const char* name, const char* doc,
   return cls;
 }
 
+/// A result type whose fields are those of a described library struct (thmc::for_each_field): its
+/// names, and "meaning [unit]" as each field's doc.
+template <class T>
+py::object make_described_result_type(py::module_& m, const char* name, const char* doc) {
+  std::vector<std::string> names, docs;
+  const T sample{};
+  thmc::for_each_field(sample, [&](const thmc::FieldInfo& f, const auto&) {
+    names.emplace_back(f.name);
+    docs.emplace_back(std::string(f.meaning) + (*f.unit ? std::string(" [") + f.unit + "]" : f.codes ? "" : " [-]"));
+  });
+  std::vector<std::pair<const char*, const char*>> fields;
+  for (std::size_t k = 0; k < names.size(); ++k) fields.emplace_back(names[k].c_str(), docs[k].c_str());
+  return make_result_type(m, name, doc, fields);
+}
+
 py::handle result_type(const char* name) {
   const auto it = result_types().find(name);
   if (it == result_types().end()) throw std::logic_error(std::string("thmc: unknown result type ") + name);
@@ -133,19 +150,15 @@ py::handle result_type(const char* name) {
 
 void init_results(py::module_& m) {
   make_result_type(m, "Stability", "Stability distance and zone (eqs. 21/22).",
-                   {{"distance", "L [-], 0 in Zone III"}, {"zone", "thmc.Zone (int8 codes for arrays)"}});
+                   {{"distance", "L [-], 0 in Zone III"}, {"zone", "thmc.Zone (uint8 codes for arrays)"}});
   make_result_type(m, "TensileSolution", "Solution of eq. 23 (second line) for the tensile strength.",
                    {{"tensile_strength", "sigma_t = P - s [Pa], 0 outside the stability field"},
                     {"failure_stress", "s, the minor principal stress at tensile failure [Pa]"},
                     {"zone", "zone whose L is active just above s (thmc.Zone)"},
                     {"iterations", "Wright-omega iterations (closed form) or residual evaluations"},
                     {"status", "thmc.RootStatus"}});
-  make_result_type(m, "HydrateProperties", "Hydrate bond properties from T, P, w (eqs. 17, 21-24).",
-                   {{"youngs_modulus", "E_b = E50 [Pa] (eq. 17)"},
-                    {"compressive_strength", "sigma_c [Pa] (eq. 23)"},
-                    {"tensile_strength", "sigma_t [Pa] (eq. 23)"},
-                    {"stability_distance", "L [-] (eqs. 21/22)"},
-                    {"zone", "thmc.Zone"}});
+  make_described_result_type<thmc::HydrateProperties<double>>(
+      m, "HydrateProperties", "Hydrate bond properties from T, P, w (eqs. 17, 21-24).");
   make_result_type(m, "BondGeometry", "Derived geometry of one bond (eqs. 10-13), lengths in m.",
                    {{"bond_radius", "R_b = lambda min(r1, r2) [m]"},
                     {"bond_width", "w_MH = 2 R_b [m]"},
@@ -201,8 +214,8 @@ void init_results(py::module_& m) {
                     {"rolling", "K_rp = 0.25 K_np R_c^2 [N m/rad]"},
                     {"twisting", "K_tp = 0.5 K_sp R_c^2 [N m/rad]"},
                     {"contact_radius", "R_c = beta R [m]"}});
-  make_result_type(m, "ContactStiffness", "Total (particle + intact bond) stiffnesses of a contact.",
-                   {{"normal", "[N/m]"}, {"shear", "[N/m]"}, {"rolling", "[N m/rad]"}, {"twisting", "[N m/rad]"}});
+  make_described_result_type<thmc::ContactStiffness<double>>(
+      m, "ContactStiffness", "Total (particle + intact bond) stiffnesses of a contact.");
   make_result_type(m, "ContactForces", "Forces and torques of a contact step; the force on j is -force_i.",
                    {{"force_i", "total force on i [N], shape (..., 3)"},
                     {"bond_force_i", "bond part of force_i [N], shape (..., 3)"},

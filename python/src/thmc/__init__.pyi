@@ -1,6 +1,6 @@
 # Type stubs of the thmc package (the API is the C++ extension thmc._core, re-exported here).
 # Array arguments accept anything numpy converts to real numbers and broadcast together; results are
-# Python scalars when every argument is a scalar, float64 arrays (int8 codes for enums, bool for
+# Python scalars when every argument is a scalar, float64 arrays (uint8 codes for enums, bool for
 # flags) otherwise. SI units (Pa, K, m, N, N/m, N m/rad); salinity w in wt% NaCl.
 import enum
 from typing import Any, NamedTuple, Optional, Tuple, Union
@@ -9,6 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+paper_alpha_s: float  # the paper's constant size-effect factor alpha_s [-] (eq. 23), every default
 
 _Array = npt.ArrayLike
 _Float = Union[float, npt.NDArray[np.float64]]
@@ -24,7 +25,7 @@ class InvalidArgument(ValueError):
 class FittedRangeWarning(UserWarning):
     """An accepted input outside the data the correlations were fitted on (docs/physics.md 17)."""
 
-# ---- enums (arrays of them are int8 codes) ----
+# ---- enums (arrays of them are uint8 codes) ----
 class Zone(enum.IntEnum):
     I = 0
     II = 1
@@ -83,7 +84,7 @@ class EquilibriumCurve(enum.IntEnum):
 _Normalisation = Union[str, Normalisation]
 _Curve = Union[str, EquilibriumCurve]
 _Solver = Union[str, TensileSolver]
-_ZoneOut = Union[Zone, npt.NDArray[np.int8]]
+_ZoneOut = Union[Zone, npt.NDArray[np.uint8]]
 
 # ---- result types (named tuples of scalars or arrays) ----
 class Stability(NamedTuple):
@@ -95,7 +96,7 @@ class TensileSolution(NamedTuple):
     failure_stress: _Float  # s [Pa]
     zone: _ZoneOut
     iterations: _Int
-    status: Union[RootStatus, npt.NDArray[np.int8]]
+    status: Union[RootStatus, npt.NDArray[np.uint8]]
 
 class HydrateProperties(NamedTuple):
     youngs_modulus: _Float  # E_b [Pa]
@@ -131,8 +132,8 @@ class BondResistances(NamedTuple):
 class EnvelopeResult(NamedTuple):
     utilisation: _Float  # [-]
     broken: _Bool
-    side: Union[FailureSide, npt.NDArray[np.int8]]
-    dominant: Union[FailureTerm, npt.NDArray[np.int8]]
+    side: Union[FailureSide, npt.NDArray[np.uint8]]
+    dominant: Union[FailureTerm, npt.NDArray[np.uint8]]
 
 class SaturationResult(NamedTuple):
     saturation: float  # S_MH [-]
