@@ -349,3 +349,16 @@ TEST(BondGeometry, InvalidInputsThrowNamingTheParameter) {
 }
 
 }  // namespace
+
+// The Weibull volume of a bond (docs/physics.md 8): its hydrate volume, floored at 1 % of the same
+// pair's at g = 0 (the reference value there: 1.2475016e-3 mm^3 for 0.1 mm spheres, lambda = 0.9).
+TEST(SizeEffectVolume, IsTheHydrateVolumeFlooredAtOnePercentOfTheTouchingPairs) {
+  const double r = 1e-4, lambda = 0.9;
+  const double v0 = thmc::size_effect_volume(r, r, 0.0, lambda);
+  EXPECT_NEAR(v0, 1.2475016e-12, 1e-18);
+  for (double gap : {-0.5e-5, 0.0, 5e-6, 9e-6})
+    EXPECT_EQ(thmc::size_effect_volume(r, r, gap, lambda), thmc::hydrate_volume(r, r, gap, lambda)) << gap;
+  EXPECT_EQ(thmc::hydrate_volume(r, r, -1.9 * r, lambda), 0.0);  // the lens is wider than the bond
+  EXPECT_EQ(thmc::size_effect_volume(r, r, -1.9 * r, lambda), 0.01 * v0);
+  thmc_test::expect_invalid([] { thmc::size_effect_volume(-1e-4, 1e-4, 0.0, 0.9); }, "r1");
+}

@@ -430,13 +430,13 @@ std::size_t Simulation::form_hydrate() {
   options.normalisation = normalisation_of(cfg_);
   // hydrate_ (summary.json, environment changes): a bond between two mean spheres at g = 0.
   const double rm = cfg_.mean_radius;
-  hydrate_ = scene_hydrate_properties(cfg_, options, weibull_volume(rm, rm, 0.0, lambda_));
+  hydrate_ = scene_hydrate_properties(cfg_, options, thmc::size_effect_volume(rm, rm, 0.0, lambda_));
   const bool per_bond = cfg_.size_effect == "weibull";  // alpha_s of each bond from its own volume
   thmc::BondParameters<double> bond = cfg_.contact.bond;
   bond.radius_multiplier = lambda_;
   for (Contact& c : contacts_) {
     const thmc::HydrateProperties<double> h =
-        per_bond ? scene_hydrate_properties(cfg_, options, weibull_volume(r_[c.i], r_[c.j], gap(c), lambda_)) : hydrate_;
+        per_bond ? scene_hydrate_properties(cfg_, options, thmc::size_effect_volume(r_[c.i], r_[c.j], gap(c), lambda_)) : hydrate_;
     if (!thmc::form_bond<Model>(c.state, r_[c.i], r_[c.j], gap(c), bond, h)) continue;
     c.bond = std::int32_t(bonds_.size());
     c.active = 1;

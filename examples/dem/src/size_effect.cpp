@@ -4,11 +4,6 @@
 
 namespace dem {
 
-double weibull_volume(double r1, double r2, double gap, double lambda) {
-  const double v = thmc::hydrate_volume(r1, r2, gap, lambda);
-  return std::max(v, 0.01 * thmc::hydrate_volume(r1, r2, 0.0, lambda));
-}
-
 thmc::HydrateProperties<double> scene_hydrate_properties(const Config& c, thmc::HydrateOptions<double> options,
                                                          double bond_volume) {
   const double alpha = c.size_effect == "weibull"

@@ -1,6 +1,6 @@
 // Reference DEM: the bond properties a scene asks for, beyond the library's defaults: the size-effect
 // factor alpha_s (hydrate.alpha_s), alpha_s per bond from its own volume (hydrate.size_effect = weibull,
-// eq. 24 with the library's SizeEffect) and a factor on the stability distance L (hydrate.distance_factor).
+// eq. 24 with the library's SizeEffect and thmc::size_effect_volume) and a factor on the stability distance L (hydrate.distance_factor).
 #pragma once
 
 #include <thmc/bond.hpp>
@@ -8,11 +8,6 @@
 #include "config.hpp"
 
 namespace dem {
-
-/// The volume a Weibull size effect uses for a bond of hydrate volume v (m^3): v itself, but at least
-/// 1 % of the volume the same pair would hold at g = 0 (a pair overlapping wider than its bond holds no
-/// hydrate, v = 0, and (v_ref/v)^(1/m_w) would be infinite).
-double weibull_volume(double r1, double r2, double gap, double lambda);
 
 /// E_b, sigma_c, sigma_t and L of one bond of volume bond_volume (m^3; used by size_effect = weibull only)
 /// for the scene's environment, with `options.normalisation` as the reading of L. The size effect is

@@ -62,7 +62,7 @@ TEST(SizeEffectKeys, WeibullPerBondVolume) {
   c.weibull_modulus = 5.4647173;
   const auto o = reading(thmc::Normalisation::geometric);
   const double r = 1e-4, lambda = 0.9;
-  const double v0 = dem::weibull_volume(r, r, 0.0, lambda);
+  const double v0 = thmc::size_effect_volume(r, r, 0.0, lambda);
   EXPECT_NEAR(v0, 1.2475016e-12, 1e-18);  // docs/physics.md section 8
   const auto h = dem::scene_hydrate_properties(c, o, v0);
   const auto base = dem::scene_hydrate_properties(dem::Config{}, o, 0.0);  // alpha_s = 30
@@ -71,7 +71,7 @@ TEST(SizeEffectKeys, WeibullPerBondVolume) {
   const auto half = dem::scene_hydrate_properties(c, o, v0 / 2);
   EXPECT_NEAR(half.compressive_strength / h.compressive_strength, std::pow(2.0, 1 / 5.4647173), 1e-12);
   // A pair overlapping wider than its bond holds no hydrate: 1 % of its g = 0 volume.
-  const double deep = dem::weibull_volume(r, r, -1.9 * r, lambda);
+  const double deep = thmc::size_effect_volume(r, r, -1.9 * r, lambda);
   EXPECT_NEAR(deep, 0.01 * v0, 1e-20);
 }
 

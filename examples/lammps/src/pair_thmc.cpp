@@ -393,11 +393,12 @@ thmc::Environment<double> PairThmc::pair_environment(int i, int j, const thmc::E
   return {value[0], value[1], value[2]};
 }
 
-thmc::HydrateProperties<double> PairThmc::hydrate(const thmc::Environment<double> &env) {
+thmc::HydrateProperties<double> PairThmc::hydrate(const thmc::Environment<double> &env, double bond_volume) {
   try {
     thmc::HydrateOptions<double> options{};
     options.normalisation = normalisation;
-    const thmc::HydrateProperties<double> h = thmc::hydrate_properties(env, options);
+    options.size_effect = size_effect;
+    const thmc::HydrateProperties<double> h = thmc::hydrate_properties(env, options, bond_volume);
     caveats_met |= thmc::domain::caveats(env);
     return h;
   } catch (const std::exception &e) {
@@ -424,8 +425,10 @@ long long PairThmc::form_bonds(int groupbit) {
   int *type = atom->type, *mask = atom->mask;
   if (environment_per_atom) thmc_compat::forward_comm(comm, this);
   const thmc::Environment<double> global = global_environment();
-  const thmc::HydrateProperties<double> global_hydrate = environment_per_atom ? thmc::HydrateProperties<double>{}
-                                                                               : hydrate(global);
+  // Per bond: its own environment (environment/atom) or its own volume (size_effect weibull).
+  const bool weibull = size_effect.kind == thmc::SizeEffectKind::weibull;
+  const thmc::HydrateProperties<double> global_hydrate =
+      environment_per_atom || weibull ? thmc::HydrateProperties<double>{} : hydrate(global);
   double formed = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -443,7 +446,11 @@ long long PairThmc::form_bonds(int groupbit) {
         if (!thmc::forms_bond(radius[i], radius[j], gap, c.contact.bond.radius_multiplier, c.contact.bond.critical_slenderness))
           continue;
         const thmc::HydrateProperties<double> h =
-            environment_per_atom ? hydrate(pair_environment(i, j, global)) : global_hydrate;
+            environment_per_atom || weibull
+                ? hydrate(pair_environment(i, j, global),
+                          weibull ? thmc::size_effect_volume(radius[i], radius[j], gap, c.contact.bond.radius_multiplier)
+                                  : 0.0)
+                : global_hydrate;
         if (!thmc::form_bond<Model>(s, radius[i], radius[j], gap, c.contact.bond, h)) continue;
       } catch (const std::exception &e) {
         error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
@@ -584,6 +591,21 @@ void PairThmc::settings(int narg, char **arg) {
         error->all(FLERR, std::string("pair_style thmc: normalisation ") + arg[iarg + 1] + ": expected " +
                               thmc::enum_names<thmc::Normalisation>());
       iarg += 2;
+    } else if (strcmp(arg[iarg], "size_effect") == 0) {
+      const std::string usage = "pair_style thmc: size_effect needs constant alpha_s or weibull m";
+      if (iarg + 3 > narg) error->all(FLERR, usage);
+      thmc::SizeEffectKind kind{};
+      if (!thmc::parse_enum(arg[iarg + 1], kind))
+        error->all(FLERR, std::string("pair_style thmc: size_effect ") + arg[iarg + 1] + ": expected " +
+                              thmc::enum_names<thmc::SizeEffectKind>());
+      const double value = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      try {
+        size_effect = kind == thmc::SizeEffectKind::constant ? thmc::constant_size_effect(value)
+                                                             : thmc::weibull_size_effect(value);
+      } catch (const std::exception &e) {
+        error->all(FLERR, std::string("pair_style thmc size_effect: ") + e.what());
+      }
+      iarg += 3;
     } else if (strcmp(arg[iarg], "energy") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "pair_style thmc: energy needs yes or no");
       if (strcmp(arg[iarg + 1], "yes") == 0) energy_on = true;
@@ -642,6 +664,9 @@ void PairThmc::init_style() {
   if (!force->newton_pair)
     error->all(FLERR, "pair thmc requires newton pair on: each contact is then computed once, on one rank, "
                       "so no bond has two copies of its state");
+  if (size_effect.kind == thmc::SizeEffectKind::weibull && update_every > 0)
+    error->all(FLERR, "pair thmc: size_effect weibull needs update 0: a bond's alpha_s comes from its volume at "
+                      "formation, which the contact state does not keep, so it cannot follow the environment");
   if (environment_per_atom)
     for (int k = 0; k < 3; ++k) {
       int flag = 0, cols = 0;
@@ -718,17 +743,18 @@ double PairThmc::memory_usage() {
 //   int feature bits (thmc::feature), int doubles of State per contact, uint64 State layout
 //   (thmc::state_layout_fingerprint, the library's, as the reference DEM's checkpoints), int
 //   pair_coeff parameters per type pair, uint64 FNV-1a 64 of their names.
-// The settings follow (record format 4): int environment/atom, the three environment texts (int
+// The settings follow (record format 5): int environment/atom, the three environment texts (int
 // length, chars), int update N, int normalisation (0 published, 1 exact, 2 geometric), double[8]
 // broken-bond counters, int energy (0 no, 1 yes), double[6] cumulative dissipation (the
-// EnergyIncrements terms). Format 3 (before the energy budget) is read with energy no and zero
-// dissipation; formats 1 and 2 (before the library's fingerprint and the bond part's own
+// EnergyIncrements terms), int size-effect kind (thmc::SizeEffectKind), double[3] its alpha, m and
+// v_ref. Format 4 (before the size_effect keyword) is read with the paper's constant alpha_s;
+// format 3 (before the energy budget) also with energy no and zero dissipation; formats 1 and 2 (before the library's fingerprint and the bond part's own
 // parameters) are refused with their format and thmc version named.
 
 namespace {
 
 constexpr char layout_tag[8] = {'T', 'H', 'M', 'C', 'P', 'A', 'I', 'R'};
-constexpr int layout_format = 4;
+constexpr int layout_format = 5;
 constexpr int oldest_readable_format = 3;  // read without the energy fields
 constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR * 100 + THMC_VERSION_PATCH;
 constexpr int broken_counters = 8;  // double[8] in the settings record
@@ -795,6 +821,10 @@ void PairThmc::write_restart_settings(FILE *fp) {
   const int energy = energy_on ? 1 : 0;
   fwrite(&energy, sizeof(int), 1, fp);
   fwrite(base_energy, sizeof(double), energy_terms, fp);
+  const int kind = static_cast<int>(size_effect.kind);
+  fwrite(&kind, sizeof(int), 1, fp);
+  const double effect[3] = {size_effect.alpha, size_effect.weibull_modulus, size_effect.reference_volume};
+  fwrite(effect, sizeof(double), 3, fp);
 }
 
 // Refuses (on every rank) a layout record that this build cannot continue, naming what differs.
@@ -837,6 +867,9 @@ void PairThmc::read_restart_settings(FILE *fp) {
   int bad_length = 0;
   int reading = 0;
   int energy = 0;
+  const thmc::SizeEffect<double> paper{};  // what files before format 5 had
+  int effect_kind = static_cast<int>(paper.kind);
+  double effect[3] = {paper.alpha, paper.weibull_modulus, paper.reference_volume};
   if (comm->me == 0) {
     utils::sfread(FLERR, record.tag, 1, sizeof record.tag, fp, nullptr, error);
     if (std::memcmp(record.tag, layout_tag, sizeof layout_tag) == 0) {
@@ -873,6 +906,10 @@ void PairThmc::read_restart_settings(FILE *fp) {
         energy = 0;
         for (double &d : base_energy) d = 0.0;
       }
+      if (record.format >= 5) {
+        utils::sfread(FLERR, &effect_kind, sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, effect, sizeof(double), 3, fp, nullptr, error);
+      }
     }
   }
   MPI_Bcast(&bad_length, 1, MPI_INT, 0, world);
@@ -887,6 +924,18 @@ void PairThmc::read_restart_settings(FILE *fp) {
   MPI_Bcast(base_broken, broken_counters, MPI_DOUBLE, 0, world);
   MPI_Bcast(&energy, 1, MPI_INT, 0, world);
   MPI_Bcast(base_energy, energy_terms, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&effect_kind, 1, MPI_INT, 0, world);
+  MPI_Bcast(effect, 3, MPI_DOUBLE, 0, world);
+  if (effect_kind < 0 || effect_kind >= static_cast<int>(thmc::enum_count<thmc::SizeEffectKind>()))
+    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: size effect {} (0 constant, 1 weibull)",
+                                  restart_file, effect_kind));
+  size_effect.kind = static_cast<thmc::SizeEffectKind>(effect_kind);
+  size_effect.alpha = effect[0], size_effect.weibull_modulus = effect[1], size_effect.reference_volume = effect[2];
+  try {
+    thmc::validate(size_effect);
+  } catch (const std::exception &e) {
+    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: {}", restart_file, e.what()));
+  }
   if (energy != 0 && energy != 1)
     error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: energy {} (0 no, 1 yes)", restart_file, energy));
   energy_on = energy != 0;

@@ -6,6 +6,7 @@
 //
 //   pair_style thmc [environment T P w | environment/atom] [update N] [kernel batch | scalar]
 //                   [normalisation published | exact | geometric] [energy no | yes]
+//                   [size_effect constant alpha_s | weibull m]
 //   pair_coeff I J [keyword value ...]     (named material parameters, library defaults otherwise)
 //   fix ID group thmc/form [saturation S] [at N]   (bonds form: fix_thmc_form.h)
 //   compute ID group thmc/stress/atom      (per-atom bond and grain virial: compute_thmc_stress_atom.h)
@@ -156,6 +157,9 @@ class PairThmc : public Pair {
   // normalisation published | exact | geometric: the reading of L (eqs. 21/22) the hydrate
   // properties take; the library's default unless given; carried by the restart settings
   thmc::Normalisation normalisation = thmc::default_normalisation;
+  // size_effect constant alpha_s | weibull m: alpha_s of eq. 23 (the library's SizeEffect; default the
+  // paper's constant); weibull takes each bond's own volume at formation; carried by the restart settings
+  thmc::SizeEffect<double> size_effect{};
   double formation_reach = 0.0;            // radius multiplier the cutoff covers for formation (0: coefficients')
   double **split_vatom = nullptr;          // per-atom bond / grain virial (atom_virial_split)
   int split_vatom_rows = 0;
@@ -176,7 +180,9 @@ class PairThmc : public Pair {
   void fold_counters();
   thmc::Environment<double> global_environment();
   thmc::Environment<double> pair_environment(int i, int j, const thmc::Environment<double> &global);
-  thmc::HydrateProperties<double> hydrate(const thmc::Environment<double> &env);
+  /// The library's hydrate properties (checked) for a bond of volume bond_volume [m^3] (used by a
+  /// Weibull size effect only).
+  thmc::HydrateProperties<double> hydrate(const thmc::Environment<double> &env, double bond_volume = 0.0);
   /// Caveats (thmc/hydrate/caveats.hpp) of the environments hydrate() saw since the last report.
   thmc::Caveats caveats_met;
   thmc::CaveatLog caveat_log;

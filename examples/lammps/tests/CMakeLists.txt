@@ -46,7 +46,9 @@ add_test(NAME ${_t}normalisation_exact
          COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairNormalisation.ExactEqualsTheLibraryWithExact)
 add_test(NAME ${_t}normalisation_default_geometric
          COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairNormalisation.DefaultIsGeometric)
-set_tests_properties(${_t}normalisation_exact ${_t}normalisation_default_geometric
+add_test(NAME ${_t}size_effect
+         COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairSizeEffect.*)
+set_tests_properties(${_t}normalisation_exact ${_t}normalisation_default_geometric ${_t}size_effect
                      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 target_compile_options(thmc_lammps_bonded_pair_test PRIVATE ${_thmc_lammps_warnings})
 
@@ -183,6 +185,23 @@ set_tests_properties(${_t}refuses_celsius PROPERTIES ENVIRONMENT "${_mpi_env}"
 set_tests_properties(${_t}refuses_megapascal PROPERTIES ENVIRONMENT "${_mpi_env}"
                      PASS_REGULAR_EXPRESSION "ERROR: pair_style thmc environment: P = 10 Pa: must be >= 1000 Pa: below any hydrate's stability .2.2 MPa at 273 K.; a pressure in MPa or bar")
 
+# 2f. size_effect: a value no size effect can have, a kind the library does not know, and a
+#     Weibull size effect with environment updates (a bond's volume is not kept) are refused.
+foreach(case "weibull_update|weibull 5.4647173|10|ERROR: pair thmc: size_effect weibull needs update 0: a bond's alpha_s comes from its volume at formation"
+             "negative_alpha|constant -3|0|ERROR: pair_style thmc size_effect: thmc: invalid size_effect.alpha = -3 .must be > 0."
+             "unknown_kind|exponential 3|0|ERROR: pair_style thmc: size_effect exponential: expected constant or weibull")
+  string(REPLACE "|" ";" _parts "${case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _effect)
+  list(GET _parts 2 _update)
+  list(GET _parts 3 _message)
+  add_test(NAME ${_t}refuses_size_effect_${_name}
+           COMMAND ${_lmp} -in ${_deck} -log none -var size_effect "${_effect}" -var update ${_update} -var steps 10
+                   -var out ${_runs}/refused_${_name}.txt -var csv ${_runs}/refused_${_name}.csv ${_lmp_args})
+  set_tests_properties(${_t}refuses_size_effect_${_name} PROPERTIES ENVIRONMENT "${_mpi_env}"
+                       PASS_REGULAR_EXPRESSION "${_message}")
+endforeach()
+
 # 2e. A possible environment outside the data the correlations were fitted on (docs/physics.md
 #     17): answered, with one LAMMPS warning per cause (here the hydrate-ice branch of a saline pore
 #     water, 268 K < T0(3 wt%) = 272.15 K), not one per bond or step.
@@ -234,6 +253,16 @@ run_sample(second_format3 1 -var mode second)
 set(_restart sample.restart)
 set_tests_properties(${_t}run_second_format3 PROPERTIES FIXTURES_REQUIRED altered_format3)
 compare(restart_reads_format3 second second_format3 0 ${_after})
+# 3b. Format 4 (before the size_effect keyword: no size-effect fields) is read with the paper's
+#     constant alpha_s: the same table, to the bit.
+add_test(NAME ${_t}alter_restart_format4
+         COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_format4.restart format4)
+set_tests_properties(${_t}alter_restart_format4 PROPERTIES FIXTURES_REQUIRED restart_file FIXTURES_SETUP altered_format4)
+set(_restart altered_format4.restart)
+run_sample(second_format4 1 -var mode second)
+set(_restart sample.restart)
+set_tests_properties(${_t}run_second_format4 PROPERTIES FIXTURES_REQUIRED altered_format4)
+compare(restart_reads_format4 second second_format4 0 ${_after})
 
 # 4. The same sample on 1 and 2 MPI ranks: the same broken-bond counts, the same stress history to
 #    round-off (and a 1-rank restart file continued on 2 ranks).

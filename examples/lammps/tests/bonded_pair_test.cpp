@@ -182,8 +182,18 @@ double relative_error(const std::array<double, 3> &a, const V &b) {
   return s > 0 ? d / s : d;  // exact zero expected where the library gives zero
 }
 
-const char *name(thmc::Normalisation n) {
-  return n == thmc::Normalisation::published ? "published" : n == thmc::Normalisation::exact ? "exact" : "geometric";
+std::string name(const thmc::HydrateOptions<double> &o) {
+  const thmc::SizeEffect<double> &e = o.size_effect;
+  return std::string("normalisation ") + thmc::to_string(o.normalisation) + ", size_effect " + thmc::to_string(e.kind) +
+         " " + thmc::shortest_decimal(e.kind == thmc::SizeEffectKind::constant ? e.alpha : e.weibull_modulus);
+}
+
+thmc::HydrateOptions<double> options_with(thmc::Normalisation reading,
+                                          thmc::SizeEffect<double> size_effect = thmc::SizeEffect<double>{}) {
+  thmc::HydrateOptions<double> o{};
+  o.normalisation = reading;
+  o.size_effect = size_effect;
+  return o;
 }
 
 // The library alone with the kinematics of `recorded` and the reading `reading` (library defaults
@@ -196,18 +206,17 @@ struct LibraryRun {
   int updates = 0;
   thmc::HydrateProperties<double> formation{};
 };
-LibraryRun run_library(int update_every, thmc::Normalisation reading) {
+LibraryRun run_library(int update_every, const thmc::HydrateOptions<double> &options) {
   LibraryRun out;
   const thmc::ContactParameters<double> params{};
   const thmc::BondParameters<double> bond{};
-  thmc::HydrateOptions<double> options{};
-  options.normalisation = reading;
   const Kinematics k0 = motion(0.0);
   const thmc::Environment<double> env0 =
       per_atom_environment ? mean_environment(0.0) : thmc::Environment<double>{278.0, 10.0e6, 3.0};
-  out.formation = thmc::hydrate_properties(env0, options);
   const thmc::ContactFrame<double> f0 =
       thmc::contact_frame(thmc::PairKinematics<double>{k0.x1, k0.x2, k0.v1, k0.v2, k0.w1, k0.w2, r1, r2});
+  out.formation = thmc::hydrate_properties(env0, options,
+                                           thmc::size_effect_volume(r1, r2, f0.gap, bond.radius_multiplier));
   EXPECT_TRUE(thmc::forms_bond(r1, r2, f0.gap, bond.radius_multiplier, bond.critical_slenderness));
   Model::State state = Model::create_bond(Model::State{}, thmc::bond_properties(r1, r2, f0.gap, bond, out.formation),
                                           out.formation.youngs_modulus);
@@ -232,8 +241,8 @@ LibraryRun run_library(int update_every, thmc::Normalisation reading) {
 // Runs the pair in LAMMPS (pair_style arguments `style`), then drives the library alone with the
 // same kinematics and the reading `reading` and checks every step; update_every > 0: the bond
 // follows the environment. The library with the reading `other` must differ from the pair.
-void run_and_compare(const std::string &style, int update_every, thmc::Normalisation reading,
-                     thmc::Normalisation other) {
+void run_and_compare(const std::string &style, int update_every, const thmc::HydrateOptions<double> &reading,
+                     const thmc::HydrateOptions<double> &other) {
   recorded.clear();
   const char *args[] = {"thmc_bonded_pair", "-log", "none", "-screen", "none", "-nocite"};
   auto *lmp = new LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
@@ -303,11 +312,12 @@ void run_and_compare(const std::string &style, int update_every, thmc::Normalisa
   }
   // The library with the other reading is told apart from the pair (far beyond the 1e-12 above).
   EXPECT_GT(worst_other, 1e-6) << "the pair's forces do not tell " << name(reading) << " from " << name(other);
-  std::printf("bonded pair (%s): library with normalisation %s: at formation E_b %.6g Pa, sigma_c %.6g Pa, "
+  EXPECT_GT(std::fabs(lib.formation.compressive_strength / alt.formation.compressive_strength - 1.0), 1e-6);
+  std::printf("bonded pair (%s): library with %s: at formation E_b %.6g Pa, sigma_c %.6g Pa, "
               "sigma_t %.6g Pa, L %.6g; with %s (must differ): sigma_c %.6g Pa, largest relative force "
               "difference %.3g\n",
-              style.c_str(), name(reading), lib.formation.youngs_modulus, lib.formation.compressive_strength,
-              lib.formation.tensile_strength, lib.formation.stability_distance, name(other),
+              style.c_str(), name(reading).c_str(), lib.formation.youngs_modulus, lib.formation.compressive_strength,
+              lib.formation.tensile_strength, lib.formation.stability_distance, name(other).c_str(),
               alt.formation.compressive_strength, worst_other);
   std::printf("bonded pair (%s): %d intact steps (%d listed from atom 2, %d environment updates), %d after "
               "breakage (failure side %d, term %d; %d overlapping), %d of %d steps listed from atom 2; worst "
@@ -315,6 +325,11 @@ void run_and_compare(const std::string &style, int update_every, thmc::Normalisa
               style.c_str(), intact_steps, intact_from_2, updates, broken_steps,
               static_cast<int>(state.failure_side), static_cast<int>(state.failure_term), overlap_steps,
               listed_from_2, steps, worst);
+}
+
+void run_and_compare(const std::string &style, int update_every, thmc::Normalisation reading,
+                     thmc::Normalisation other) {
+  run_and_compare(style, update_every, options_with(reading), options_with(other));
 }
 
 TEST(LammpsBondedPair, ForcesAndTorquesEqualTheLibrary) {
@@ -332,7 +347,7 @@ TEST(LammpsBondedPair, EnergiesEqualTheLibrary) {
   run_and_compare("environment 278.0 10.0e6 3.0 normalisation published energy yes", 0, thmc::Normalisation::published,
                   thmc::Normalisation::exact);
   energy_compute = false;
-  const LibraryRun lib = run_library(0, thmc::Normalisation::published);
+  const LibraryRun lib = run_library(0, options_with(thmc::Normalisation::published));
   thmc::EnergyIncrements<double> total{};
   double worst = 0, largest_stored = 0;
   const auto close = [&](double a, double b, double scale) {
@@ -387,6 +402,23 @@ TEST(LammpsBondedPairNormalisation, ExactEqualsTheLibraryWithExact) {
 TEST(LammpsBondedPairNormalisation, DefaultIsGeometric) {
   per_atom_environment = false;
   run_and_compare("environment 278.0 10.0e6 3.0", 0, thmc::Normalisation::geometric, thmc::Normalisation::published);
+}
+
+// size_effect constant alpha_s: the library with that alpha_s, told apart from the paper's 30.
+TEST(LammpsBondedPairSizeEffect, ConstantEqualsTheLibrary) {
+  per_atom_environment = false;
+  run_and_compare("environment 278.0 10.0e6 3.0 normalisation published size_effect constant 3", 0,
+                  options_with(thmc::Normalisation::published, thmc::constant_size_effect(3.0)),
+                  options_with(thmc::Normalisation::published));
+}
+
+// size_effect weibull m: alpha_s from the bond's own volume at formation (thmc::size_effect_volume),
+// told apart from the paper's constant 30.
+TEST(LammpsBondedPairSizeEffect, WeibullEqualsTheLibrary) {
+  per_atom_environment = false;
+  run_and_compare("environment 278.0 10.0e6 3.0 normalisation published size_effect weibull 5.4647173", 0,
+                  options_with(thmc::Normalisation::published, thmc::weibull_size_effect(5.4647173)),
+                  options_with(thmc::Normalisation::published));
 }
 
 }  // namespace

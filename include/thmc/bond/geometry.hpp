@@ -132,6 +132,16 @@ THMC_HD inline Real hydrate_volume(Real r1, Real r2, Real gap, Real lambda) noex
   return pi * du * (base + du / Real(3) * shape);
 }
 
+/// The volume a Weibull size effect (eq. 24) takes for a bond [m^3]: its hydrate volume, but at
+/// least 1 % of the volume the same pair holds at g = 0 (docs/physics.md section 8). A pair
+/// overlapping wider than its bond holds no hydrate (hydrate_volume = 0), and (v_ref/v)^(1/m_w)
+/// would be infinite.
+template <class Real>
+THMC_HD inline Real size_effect_volume(Real r1, Real r2, Real gap, Real lambda) noexcept {
+  const Real v = hydrate_volume(r1, r2, gap, lambda), touching = hydrate_volume(r1, r2, Real(0), lambda);
+  return v > Real(0.01) * touching ? v : Real(0.01) * touching;
+}
+
 /// Bond creation at hydrate formation (docs/physics.md section 3; the paper leaves it undefined):
 /// a bond forms when g <= m_cri w_MH (m_cri, critical slenderness, -). Overlapping pairs always
 /// bond, also when the overlap lens is wider than the bond cylinder: such a bond holds no hydrate
@@ -235,6 +245,13 @@ Real hydrate_volume(Real r1, Real r2, Real gap, Real lambda) {
   detail::require_particle_pair("r1", r1, "r2", r2, "gap", gap);
   detail::require_radius_multiplier(lambda);
   return detail::finite_result("hydrate_volume", unchecked::hydrate_volume(r1, r2, gap, lambda));
+}
+
+template <class Real>
+Real size_effect_volume(Real r1, Real r2, Real gap, Real lambda) {
+  detail::require_particle_pair("r1", r1, "r2", r2, "gap", gap);
+  detail::require_radius_multiplier(lambda);
+  return detail::finite_result("size_effect_volume", unchecked::size_effect_volume(r1, r2, gap, lambda));
 }
 
 template <class Real>
