@@ -117,7 +117,7 @@ endif()
 
 # Invalid compile-time configurations must fail to build with a readable message.
 foreach(case environment_without_bond integer_real part_without_state damping_without_masses
-             batcher_temporary_parameters)
+             batcher_temporary_parameters criterion_int_codes)
   add_executable(thmc_compile_fail_${case} EXCLUDE_FROM_ALL compile_fail/${case}.cpp)
   target_link_libraries(thmc_compile_fail_${case} PRIVATE thmc::thmc)
   add_test(NAME compile_fail_${case}
@@ -133,3 +133,5 @@ set_tests_properties(compile_fail_damping_without_masses PROPERTIES
   PASS_REGULAR_EXPRESSION "a law with damping needs the masses")
 set_tests_properties(compile_fail_batcher_temporary_parameters PROPERTIES
   PASS_REGULAR_EXPRESSION "use of deleted function")
+set_tests_properties(compile_fail_criterion_int_codes PROPERTIES
+  PASS_REGULAR_EXPRESSION "declare them `enum class ... : thmc::Code`")

@@ -17,8 +17,8 @@
 
 // A tension cut-off: the bond breaks when F_n <= -R_nt (normal) or when |F_s| >= R_nt (shear),
 // whatever the moments; one side only.
-enum class CutoffSide { tension };
-enum class CutoffTerm { normal, shear };
+enum class CutoffSide : thmc::Code { tension };
+enum class CutoffTerm : thmc::Code { normal, shear };
 
 template <>
 struct thmc::EnumTable<CutoffSide> {

@@ -243,26 +243,21 @@ foreach(change state_doubles features layout coefficients legacy history format2
                        ENVIRONMENT "${_mpi_env}" PASS_REGULAR_EXPRESSION "${_refusal_${change}}")
 endforeach()
 
-# 3a. A restart file of format 3 (before the energy budget: no energy fields) is read, with energy
-#     no and no dissipation so far: the same table, to the bit, as the unaltered file.
-add_test(NAME ${_t}alter_restart_format3
-         COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_format3.restart format3)
-set_tests_properties(${_t}alter_restart_format3 PROPERTIES FIXTURES_REQUIRED restart_file FIXTURES_SETUP altered_format3)
-set(_restart altered_format3.restart)
-run_sample(second_format3 1 -var mode second)
-set(_restart sample.restart)
-set_tests_properties(${_t}run_second_format3 PROPERTIES FIXTURES_REQUIRED altered_format3)
-compare(restart_reads_format3 second second_format3 0 ${_after})
-# 3b. Format 4 (before the size_effect keyword: no size-effect fields) is read with the paper's
-#     constant alpha_s: the same table, to the bit.
-add_test(NAME ${_t}alter_restart_format4
-         COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_format4.restart format4)
-set_tests_properties(${_t}alter_restart_format4 PROPERTIES FIXTURES_REQUIRED restart_file FIXTURES_SETUP altered_format4)
-set(_restart altered_format4.restart)
-run_sample(second_format4 1 -var mode second)
-set(_restart sample.restart)
-set_tests_properties(${_t}run_second_format4 PROPERTIES FIXTURES_REQUIRED altered_format4)
-compare(restart_reads_format4 second second_format4 0 ${_after})
+# 3a. Restart files of older formats this build reads: format 3 (before the energy budget: no
+#     energy fields; read with energy no and no dissipation so far) and format 4 (before the
+#     size_effect keyword: read with the paper's constant alpha_s). Each gives the same table, to
+#     the bit, as the unaltered file.
+foreach(format format3 format4)
+  add_test(NAME ${_t}alter_restart_${format}
+           COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_${format}.restart ${format})
+  set_tests_properties(${_t}alter_restart_${format} PROPERTIES FIXTURES_REQUIRED restart_file
+                       FIXTURES_SETUP altered_${format})
+  set(_restart altered_${format}.restart)
+  run_sample(second_${format} 1 -var mode second)
+  set(_restart sample.restart)
+  set_tests_properties(${_t}run_second_${format} PROPERTIES FIXTURES_REQUIRED altered_${format})
+  compare(restart_reads_${format} second second_${format} 0 ${_after})
+endforeach()
 
 # 4. The same sample on 1 and 2 MPI ranks: the same broken-bond counts, the same stress history to
 #    round-off (and a 1-rank restart file continued on 2 ranks).

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "thmc/bond/envelope.hpp"
 #include "thmc/bond/properties.hpp"
@@ -59,6 +60,10 @@ template <class Real, bool Rolling = true, bool Twisting = true, bool Environmen
           class FailureCriterion = EllipticEnvelope>
 struct HydrateBond {
   using Criterion = FailureCriterion;  ///< when a bond breaks, and its modes (side x term)
+  static_assert(std::is_same_v<std::underlying_type_t<typename Criterion::Side>, Code> &&
+                    std::is_same_v<std::underlying_type_t<typename Criterion::Term>, Code>,
+                "thmc::HydrateBond: a failure criterion's Side and Term are stored in the state as one byte: declare "
+                "them `enum class ... : thmc::Code`");
   using Parameters = BondParameters<Real>;  ///< params.bond of the law
   using Properties = BondProperties<Real>;
   using Environment = HydrateProperties<Real>;
