@@ -533,3 +533,14 @@ TEST(RecordDescription, EnvironmentHydratePropertiesAndStiffness) {
   });
   EXPECT_EQ(zone_codes, 3);
 }
+
+// "Did you mean": a typo away, or the same name in another group or without its group.
+TEST(Names, ClosestNameForATypoOrAnotherGroup) {
+  const std::vector<std::string> names = {"particle.friction", "particle.youngs_modulus", "bond.poisson_ratio"};
+  EXPECT_EQ(thmc::closest_name("particle.frcition", names), "particle.friction");
+  EXPECT_EQ(thmc::closest_name("friction", names), "particle.friction");
+  EXPECT_EQ(thmc::closest_name("hydrate.poisson_ratio", names), "bond.poisson_ratio");
+  EXPECT_EQ(thmc::closest_name("temperature", names), "");
+  const auto table = thmc::parameter_table<thmc::BondParameters<double>>();
+  EXPECT_EQ(thmc::qualified_name(table[0]), std::string("bond.") + table[0].name);
+}

@@ -9,6 +9,7 @@
 //   keys are walks over it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -16,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "thmc/config.hpp"
 #include "thmc/error.hpp"
@@ -146,6 +148,50 @@ void validate_table(const Params& p) {
     const std::string name = std::string(ParameterTable<Params>::prefix) + e.name;
     check_parameter(e, p.*(e.member), name.c_str());
   }
+}
+
+// ---- names ----
+
+/// The name of a parameter everywhere (messages, the reference DEM's keys, the LAMMPS pair_coeff
+/// keywords): its table's prefix and its name, "particle.youngs_modulus", "bond.poisson_ratio".
+template <class Params, class Real>
+std::string qualified_name(const ParameterInfo<Params, Real>& info) {
+  return std::string(ParameterTable<Params>::prefix) + info.name;
+}
+
+namespace detail {
+/// Edit distance of a and b: insertions, deletions, substitutions and transpositions of neighbours.
+inline std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+inline std::string last_component(const std::string& name) {
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(dot + 1);
+}
+}  // namespace detail
+
+/// For "did you mean": the name of `names` closest to `name`, a typo away (edit distance at most
+/// 2) or the same after its last '.' (a name given without its group, or with another group's);
+/// empty when none is close.
+inline std::string closest_name(const std::string& name, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t distance = 3;
+  for (const std::string& n : names) {
+    const std::size_t d = detail::edit_distance(name, n);
+    if (d < distance) distance = d, best = n;
+  }
+  if (!best.empty()) return best;
+  for (const std::string& n : names)
+    if (detail::last_component(n) == detail::last_component(name)) return n;
+  return best;
 }
 
 // ---- layout fingerprint ----

@@ -31,14 +31,15 @@ struct Key {
   std::string (*domain)(double) = nullptr;  // the library's domain check (thmc/hydrate/domain.hpp), if any
 };
 
-// The keys of one library parameter table: "<prefix><name>", with the library's unit, range and meaning.
+// The keys of one library parameter table: the library's names ("particle.friction",
+// thmc::qualified_name), unit, range and meaning.
 template <class Params>
-std::vector<Key> library_keys(const std::string& prefix, Params& (*group)(Config&), const char* skip = "") {
+std::vector<Key> library_keys(Params& (*group)(Config&), const char* skip = "") {
   std::vector<Key> k;
   for (const auto& e : thmc::parameter_table<Params>()) {
     if (std::string(e.name) == skip) continue;
     const auto member = e.member;
-    k.push_back({prefix + e.name, LibraryField{[group, member](Config& c) -> double& { return group(c).*member; }},
+    k.push_back({thmc::qualified_name(e), LibraryField{[group, member](Config& c) -> double& { return group(c).*member; }},
                  e.unit, e.range.lo, e.range.hi, e.range.lo_open, nullptr, e.meaning});
   }
   return k;
@@ -111,15 +112,16 @@ std::vector<Key> make_keys() {
        "the energy budget in the time series (false: not computed, about 9 % faster)"},
       {"output.progress_interval", &Config::progress_interval, "s", 0, inf, false, nullptr, "seconds between progress lines (0: none)"},
   };
-  // Library parameters after the sample keys (grain.*) and with the hydrate keys (hydrate.*).
+  // Library parameters (particle.*, bond.*: the library's names) after the sample keys and after the
+  // hydrate keys.
   const auto at = [&](const char* name) {
     for (std::size_t n = 0; n < k.size(); ++n)
       if (k[n].name == name) return k.begin() + std::ptrdiff_t(n);
     return k.end();
   };
-  const std::vector<Key> grain = library_keys("grain.", &particle_of);
+  const std::vector<Key> grain = library_keys(&particle_of);
   k.insert(at("hydrate.enabled"), grain.begin(), grain.end());
-  const std::vector<Key> bond = library_keys("hydrate.", &bond_of, "radius_multiplier");
+  const std::vector<Key> bond = library_keys(&bond_of, "radius_multiplier");
   k.insert(at("load.final_stress"), bond.begin(), bond.end());
   return k;
 }
@@ -129,30 +131,14 @@ const std::vector<Key>& keys() {
   return k;
 }
 
-// Edit distance (insertions, deletions, substitutions, transpositions of neighbours) of a and b.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i)
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
-}
-
 const Key& find(const std::string& name, const std::string& origin) {
   for (const Key& k : keys())
     if (name == k.name) return k;
-  // The closest key, when it is close (a typo): "did you mean".
-  const Key* best = nullptr;
-  std::size_t distance = 3;
-  for (const Key& k : keys()) {
-    const std::size_t d = edit_distance(name, k.name);
-    if (d < distance) distance = d, best = &k;
-  }
-  const std::string hint = best ? " (did you mean '" + best->name + "'?)" : " (thmc_dem --help lists the keys)";
+  // The closest key, when it is close (a typo, or the name in another group): "did you mean".
+  std::vector<std::string> names;
+  for (const Key& k : keys()) names.push_back(k.name);
+  const std::string best = thmc::closest_name(name, names);
+  const std::string hint = !best.empty() ? " (did you mean '" + best + "'?)" : " (thmc_dem --help lists the keys)";
   throw config_error(origin + ": unknown key '" + name + "'" + hint);
 }
 
@@ -284,7 +270,7 @@ std::vector<std::string> sample_keys() {
   std::vector<std::string> v;
   for (const Key& k : keys()) {
     const std::string n = k.name;
-    if ((n.rfind("sample.", 0) == 0 && n != "sample.file") || n.rfind("grain.", 0) == 0 ||
+    if ((n.rfind("sample.", 0) == 0 && n != "sample.file") || n.rfind(thmc::ParameterTable<thmc::ParticleParameters<double>>::prefix, 0) == 0 ||
         n == "numerics.density_scaling")
       v.push_back(n);
   }

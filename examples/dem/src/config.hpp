@@ -35,8 +35,9 @@ struct Config {
   double prepare_strain_rate = 50.0;       ///< wall strain rate while the cloud is compacted (1/s)
   double prepare_tolerance = 2e-3;         ///< equilibrium: mean unbalanced / mean contact force (-)
   std::string sample_file;                 ///< start from a prepared sample (thmc_dem test=prepare)
-  // grains and bonds: the library's parameters (paper Table 3 defaults); keys grain.* (particle part)
-  // and hydrate.critical_slenderness, hydrate.slenderness_floor, hydrate.poisson_ratio (bond part)
+  // grains and bonds: the library's parameters (paper Table 3 defaults), keys named as the library
+  // names them: particle.* (particle part) and bond.critical_slenderness, bond.slenderness_floor,
+  // bond.poisson_ratio (bond part)
   // come from the library's parameter tables (names, units, ranges); bond.radius_multiplier is
   // solved from hydrate.saturation
   thmc::ContactParameters<double> contact{};

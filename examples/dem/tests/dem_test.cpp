@@ -48,6 +48,28 @@ TEST(Config, UnknownKeyIsNamed) {
   }
 }
 
+TEST(Config, LibraryParametersHaveTheLibrarysNames) {
+  // One name per parameter everywhere: the library's (thmc::qualified_name); a name of another
+  // group or without its group points to it.
+  Config c;
+  dem::apply_text(c, "particle.friction = 0.3\nbond.poisson_ratio = 0.25\n", "scene.cfg");
+  EXPECT_EQ(c.contact.particle.friction, 0.3);
+  EXPECT_EQ(c.contact.bond.poisson_ratio, 0.25);
+  const std::map<std::string, std::string> renamed = {{"grain.friction", "particle.friction"},
+                                                      {"hydrate.poisson_ratio", "bond.poisson_ratio"},
+                                                      {"critical_slenderness", "bond.critical_slenderness"}};
+  for (const auto& [old_name, name] : renamed) {
+    try {
+      dem::apply_assignment(c, old_name + " = 0.1", "cli");
+      ADD_FAILURE() << old_name << ": no error";
+    } catch (const dem::config_error& e) {
+      EXPECT_NE(std::string(e.what()).find("unknown key '" + old_name + "' (did you mean '" + name + "'?)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(Config, BadValuesAreNamed) {
   const std::map<std::string, std::string> cases = {
       {"sample.mean_radius=-1e-4", "key 'sample.mean_radius' = '-1e-4' m: must be > 0"},

@@ -50,11 +50,11 @@ const std::vector<Coeff> &coeffs_table() {
     std::vector<Coeff> v;
     for (const auto &e : thmc::parameter_table<thmc::ParticleParameters<double>>()) {
       const auto m = e.member;
-      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.contact.particle.*m; }});
+      v.push_back({thmc::qualified_name(e), [m](PairThmc::TypePair &c) -> double & { return c.contact.particle.*m; }});
     }
     for (const auto &e : thmc::parameter_table<thmc::BondParameters<double>>()) {
       const auto m = e.member;
-      v.push_back({e.name, [m](PairThmc::TypePair &c) -> double & { return c.contact.bond.*m; }});
+      v.push_back({thmc::qualified_name(e), [m](PairThmc::TypePair &c) -> double & { return c.contact.bond.*m; }});
     }
     return v;
   }();
@@ -631,7 +631,14 @@ void PairThmc::coeff(int narg, char **arg) {
     const std::vector<Coeff> &table = coeffs_table();
     std::size_t k = 0;
     while (k < table.size() && table[k].name != arg[iarg]) ++k;
-    if (k == table.size()) error->all(FLERR, std::string("pair_coeff thmc: unknown parameter ") + arg[iarg]);
+    if (k == table.size()) {
+      std::vector<std::string> names;
+      for (const Coeff &e : table) names.push_back(e.name);
+      const std::string best = thmc::closest_name(arg[iarg], names);
+      error->all(FLERR, std::string("pair_coeff thmc: unknown parameter ") + arg[iarg] +
+                            (best.empty() ? std::string(" (examples/lammps/README.md lists them)")
+                                          : " (did you mean " + best + "?)"));
+    }
     table[k].field(c) = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
   }
   try {

@@ -202,6 +202,14 @@ foreach(case "weibull_update|weibull 5.4647173|10|ERROR: pair thmc: size_effect 
                        PASS_REGULAR_EXPRESSION "${_message}")
 endforeach()
 
+# 2g. A pair_coeff name without its group (the library names it particle.friction) is refused with
+#     the closest name.
+add_test(NAME ${_t}refuses_unqualified_coefficient
+         COMMAND ${_lmp} -in ${_deck} -log none -var friction "friction 0.5" -var steps 10
+                 -var out ${_runs}/refused_coefficient.txt -var csv ${_runs}/refused_coefficient.csv ${_lmp_args})
+set_tests_properties(${_t}refuses_unqualified_coefficient PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: unknown parameter friction .did you mean particle.friction..")
+
 # 2e. A possible environment outside the data the correlations were fitted on (docs/physics.md
 #     17): answered, with one LAMMPS warning per cause (here the hydrate-ice branch of a saline pore
 #     water, 268 K < T0(3 wt%) = 272.15 K), not one per bond or step.
