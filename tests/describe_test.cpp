@@ -526,6 +526,8 @@ TEST(RecordDescription, EnvironmentHydratePropertiesAndStiffness) {
       {"Pa", "Pa", "Pa", "", ""});
   expect_described<thmc::ContactStiffness<float>>({"normal", "shear", "rolling", "twisting"},
                                                   {"N/m", "N/m", "N m/rad", "N m/rad"});
+  expect_described<thmc::SizeEffect<double>>({"kind", "alpha", "weibull_modulus", "reference_volume"},
+                                             {"", "", "", "m^3"});
   int zone_codes = -1;
   const thmc::HydrateProperties<double> h{};
   thmc::for_each_field(h, [&](const thmc::FieldInfo& f, const auto&) {

@@ -753,8 +753,8 @@ double PairThmc::memory_usage() {
 // The settings follow (record format 5): int environment/atom, the three environment texts (int
 // length, chars), int update N, int normalisation (0 published, 1 exact, 2 geometric), double[8]
 // broken-bond counters, int energy (0 no, 1 yes), double[6] cumulative dissipation (the
-// EnergyIncrements terms), int size-effect kind (thmc::SizeEffectKind), double[3] its alpha, m and
-// v_ref. Format 4 (before the size_effect keyword) is read with the paper's constant alpha_s;
+// EnergyIncrements terms), the size effect field by field as thmc::SizeEffect describes it (an
+// enum as an int, a real as a double: int kind, double alpha, m, v_ref). Format 4 (before the size_effect keyword) is read with the paper's constant alpha_s;
 // format 3 (before the energy budget) also with energy no and zero dissipation; formats 1 and 2 (before the library's fingerprint and the bond part's own
 // parameters) are refused with their format and thmc version named.
 
@@ -828,10 +828,15 @@ void PairThmc::write_restart_settings(FILE *fp) {
   const int energy = energy_on ? 1 : 0;
   fwrite(&energy, sizeof(int), 1, fp);
   fwrite(base_energy, sizeof(double), energy_terms, fp);
-  const int kind = static_cast<int>(size_effect.kind);
-  fwrite(&kind, sizeof(int), 1, fp);
-  const double effect[3] = {size_effect.alpha, size_effect.weibull_modulus, size_effect.reference_volume};
-  fwrite(effect, sizeof(double), 3, fp);
+  thmc::for_each_field(size_effect, [fp](const thmc::FieldInfo &, const auto &v) {
+    if constexpr (std::is_enum_v<std::decay_t<decltype(v)>>) {
+      const int code = static_cast<int>(v);
+      fwrite(&code, sizeof(int), 1, fp);
+    } else {
+      const double x = v;
+      fwrite(&x, sizeof(double), 1, fp);
+    }
+  });
 }
 
 // Refuses (on every rank) a layout record that this build cannot continue, naming what differs.
@@ -874,9 +879,8 @@ void PairThmc::read_restart_settings(FILE *fp) {
   int bad_length = 0;
   int reading = 0;
   int energy = 0;
-  const thmc::SizeEffect<double> paper{};  // what files before format 5 had
-  int effect_kind = static_cast<int>(paper.kind);
-  double effect[3] = {paper.alpha, paper.weibull_modulus, paper.reference_volume};
+  thmc::SizeEffect<double> effect{};  // the paper's constant: what files before format 5 had
+  int effect_code[2] = {0, 0};  // {a code out of range was read, that code}
   if (comm->me == 0) {
     utils::sfread(FLERR, record.tag, 1, sizeof record.tag, fp, nullptr, error);
     if (std::memcmp(record.tag, layout_tag, sizeof layout_tag) == 0) {
@@ -914,8 +918,17 @@ void PairThmc::read_restart_settings(FILE *fp) {
         for (double &d : base_energy) d = 0.0;
       }
       if (record.format >= 5) {
-        utils::sfread(FLERR, &effect_kind, sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, effect, sizeof(double), 3, fp, nullptr, error);
+        thmc::for_each_field(effect, [&](const thmc::FieldInfo &f, auto &v) {
+          using V = std::decay_t<decltype(v)>;
+          if constexpr (std::is_enum_v<V>) {
+            int code = 0;
+            utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
+            if (code < 0 || code >= f.codes) effect_code[0] = 1, effect_code[1] = code;
+            else v = static_cast<V>(code);
+          } else {
+            utils::sfread(FLERR, &v, sizeof(double), 1, fp, nullptr, error);
+          }
+        });
       }
     }
   }
@@ -931,13 +944,12 @@ void PairThmc::read_restart_settings(FILE *fp) {
   MPI_Bcast(base_broken, broken_counters, MPI_DOUBLE, 0, world);
   MPI_Bcast(&energy, 1, MPI_INT, 0, world);
   MPI_Bcast(base_energy, energy_terms, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&effect_kind, 1, MPI_INT, 0, world);
-  MPI_Bcast(effect, 3, MPI_DOUBLE, 0, world);
-  if (effect_kind < 0 || effect_kind >= static_cast<int>(thmc::enum_count<thmc::SizeEffectKind>()))
-    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: size effect {} (0 constant, 1 weibull)",
-                                  restart_file, effect_kind));
-  size_effect.kind = static_cast<thmc::SizeEffectKind>(effect_kind);
-  size_effect.alpha = effect[0], size_effect.weibull_modulus = effect[1], size_effect.reference_volume = effect[2];
+  MPI_Bcast(&effect, static_cast<int>(sizeof effect), MPI_BYTE, 0, world);  // plain data, one layout
+  MPI_Bcast(effect_code, 2, MPI_INT, 0, world);
+  if (effect_code[0])
+    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: size effect kind {} (must be {})",
+                                  restart_file, effect_code[1], thmc::enum_names<thmc::SizeEffectKind>()));
+  size_effect = effect;
   try {
     thmc::validate(size_effect);
   } catch (const std::exception &e) {

@@ -133,6 +133,25 @@ add_test(NAME ${_t}restart_normalisation_matters
 set_tests_properties(${_t}restart_normalisation_matters PROPERTIES
                      FIXTURES_REQUIRED "second_exact;second_exact_as_published"
                      PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
+# 2a'. The size effect across a restart, the same way: written with `size_effect constant 3` and
+#     `update 100` (the updates after the restart take alpha_s again), continued with it to the bit;
+#     overridden by `pair_style thmc size_effect constant 30` after read_restart, it differs.
+set(_restart size3.restart)
+run_sample(split_size3 1 -var mode split -var size_effect "constant 3" -var update 100)
+run_sample(first_size3 1 -var mode first -var size_effect "constant 3" -var update 100)
+set_tests_properties(${_t}run_first_size3 PROPERTIES FIXTURES_SETUP "first_size3;size3_restart_file")
+run_sample(second_size3 1 -var mode second)
+run_sample(second_size3_as_30 1 -var mode second -var restart_size_effect "constant 30")
+set_tests_properties(${_t}run_second_size3 ${_t}run_second_size3_as_30 PROPERTIES
+                     FIXTURES_REQUIRED size3_restart_file)
+set(_restart sample.restart)
+compare(restart_keeps_size_effect split_size3 second_size3 0 ${_after})
+add_test(NAME ${_t}restart_size_effect_matters
+         COMMAND thmc_lammps_compare_tables ${_runs}/second_size3.txt ${_runs}/second_size3_as_30.txt 0
+                 ${_counts} ${_after})
+set_tests_properties(${_t}restart_size_effect_matters PROPERTIES
+                     FIXTURES_REQUIRED "second_size3;second_size3_as_30"
+                     PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
 
 
 # 2d. The restart with `normalisation geometric` (pair thmc's default reading: bonds about 9x weaker

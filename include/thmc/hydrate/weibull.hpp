@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "thmc/config.hpp"
+#include "thmc/describe.hpp"
 #include "thmc/enums.hpp"
 #include "thmc/error.hpp"
 
@@ -56,6 +57,15 @@ struct SizeEffect {
   Real alpha = Real(paper_alpha_s);  ///< constant alpha_s [-] (paper_alpha_s), used when kind == constant
   Real weibull_modulus = Real(0);  ///< m [-], used when kind == weibull
   Real reference_volume = unchecked::reference_cylinder_volume<Real>();  ///< v_ref [m^3], used when weibull
+
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... s) {
+    visit(FieldInfo{"kind", "", Mirror::keep, "constant or weibull (SizeEffectKind)", int(enum_count<SizeEffectKind>())},
+          s.kind...);
+    visit(FieldInfo{"alpha", "", Mirror::keep, "constant alpha_s (kind constant)"}, s.alpha...);
+    visit(FieldInfo{"weibull_modulus", "", Mirror::keep, "Weibull modulus m (kind weibull)"}, s.weibull_modulus...);
+    visit(FieldInfo{"reference_volume", "m^3", Mirror::keep, "v_ref of eq. 24 (kind weibull)"}, s.reference_volume...);
+  }
 
   /// alpha_s [-] for a bond of volume bond_volume [m^3] (ignored when constant). Trusts validated fields.
   THMC_HD Real alpha_s(Real bond_volume) const noexcept {
