@@ -25,6 +25,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -259,8 +260,11 @@ class Simulation {
   thmc::Caveats fitted_range_caveats() const { return caveats_.seen(); }
 
  private:
-  /// Reports the caveats of an environment not met before (`where`: the keys or path it came from).
-  void note_environment(const std::string& where, double temperature, double salinity);
+  /// Reports the caveats of an environment not met before, naming where it came from (`source`: the
+  /// keys or the path, with its time path_time [s] unless NaN). Cheap when nothing is new: called
+  /// for every bond of every environment increment.
+  void note_environment(double temperature, double salinity, const char* source,
+                        double path_time = std::numeric_limits<double>::quiet_NaN());
   struct NoSample {};
   Simulation(const Config& config, NoSample);
   template <bool Measured> void forces_impl();

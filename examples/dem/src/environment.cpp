@@ -251,7 +251,7 @@ void Simulation::apply_environment(double t) {
   Config site_cfg = cfg_;
   const auto properties = [&](const EnvironmentPoint& p) {
     site_cfg.temperature = p.temperature, site_cfg.pore_pressure = p.pressure, site_cfg.salinity = p.salinity;
-    note_environment("environment.path at t = " + number(p.time) + " s", p.temperature, p.salinity);
+    note_environment(p.temperature, p.salinity, "environment.path", p.time);
     return scene_hydrate_properties(site_cfg, options, 0.0);
   };
   const EnvironmentPoint mid = environment_at(path, t - 0.5 * cfg_.env_delay);

@@ -254,15 +254,16 @@ Simulation::Simulation(const Config& config) : cfg_(config) {
 
 Simulation::Simulation(const Config& config, NoSample) : cfg_(config) { set_parameters(); }
 
-void Simulation::note_environment(const std::string& where, double temperature, double salinity) {
+void Simulation::note_environment(double temperature, double salinity, const char* source, double path_time) {
   caveats_.first_seen(thmc::domain::caveats(temperature, salinity)).for_each([&](thmc::Caveat c) {
-    std::cerr << "thmc_dem: warning: " << thmc::to_string(c) << ": " << thmc::domain::explain(c) << " (" << where
-              << ": T = " << number(temperature) << " K, w = " << number(salinity) << " wt%)" << std::endl;
+    std::cerr << "thmc_dem: warning: " << thmc::to_string(c) << ": " << thmc::domain::explain(c) << " (" << source
+              << (std::isnan(path_time) ? "" : " at t = " + number(path_time) + " s") << ": T = " << number(temperature)
+              << " K, w = " << number(salinity) << " wt%)" << std::endl;
   });
 }
 
 void Simulation::set_parameters() {
-  if (cfg_.hydrate) note_environment("keys hydrate.temperature, hydrate.salinity", cfg_.temperature, cfg_.salinity);
+  if (cfg_.hydrate) note_environment(cfg_.temperature, cfg_.salinity, "keys hydrate.temperature, hydrate.salinity");
   params_ = cfg_.contact;
   if (stage_ == Stage::compress_1d) params_.particle.friction = cfg_.prepare_friction;
   try {

@@ -110,49 +110,37 @@ math(EXPR _after "${_split} + 1")
 compare(restart_continues_run split second 0 ${_after})
 compare(restart_continues_uninterrupted full second 3e-3 ${_after})
 
-# 2a. The reading of L across a restart (update 100: every intact bond takes the hydrate properties
-#     of its environment every 100 steps, so the reading in force after the restart shows in the
-#     table). A restart written with `normalisation exact` continues with exact: the same table, to
-#     the bit, as the second run of one process (restart_keeps_normalisation). A later `pair_style
-#     thmc normalisation published` overrides the file's reading (second_exact_as_published), and that
-#     differs from exact (restart_normalisation_matters: compare_tables must report differences, or
-#     the other two comparisons would not see the reading).
-set(_restart exact.restart)
-run_sample(split_exact 1 -var mode split -var normalisation exact -var update 100)
-run_sample(first_exact 1 -var mode first -var normalisation exact -var update 100)
-set_tests_properties(${_t}run_first_exact PROPERTIES FIXTURES_SETUP "first_exact;exact_restart_file")
-run_sample(second_exact 1 -var mode second)
-run_sample(second_exact_as_published 1 -var mode second -var restart_normalisation published)
-set_tests_properties(${_t}run_second_exact ${_t}run_second_exact_as_published PROPERTIES
-                     FIXTURES_REQUIRED exact_restart_file)
-set(_restart sample.restart)
-compare(restart_keeps_normalisation split_exact second_exact 0 ${_after})
-add_test(NAME ${_t}restart_normalisation_matters
-         COMMAND thmc_lammps_compare_tables ${_runs}/second_exact.txt ${_runs}/second_exact_as_published.txt 0
-                 ${_counts} ${_after})
-set_tests_properties(${_t}restart_normalisation_matters PROPERTIES
-                     FIXTURES_REQUIRED "second_exact;second_exact_as_published"
-                     PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
-# 2a'. The size effect across a restart, the same way: written with `size_effect constant 3` and
-#     `update 100` (the updates after the restart take alpha_s again), continued with it to the bit;
-#     overridden by `pair_style thmc size_effect constant 30` after read_restart, it differs.
-set(_restart size3.restart)
-run_sample(split_size3 1 -var mode split -var size_effect "constant 3" -var update 100)
-run_sample(first_size3 1 -var mode first -var size_effect "constant 3" -var update 100)
-set_tests_properties(${_t}run_first_size3 PROPERTIES FIXTURES_SETUP "first_size3;size3_restart_file")
-run_sample(second_size3 1 -var mode second)
-run_sample(second_size3_as_30 1 -var mode second -var restart_size_effect "constant 30")
-set_tests_properties(${_t}run_second_size3 ${_t}run_second_size3_as_30 PROPERTIES
-                     FIXTURES_REQUIRED size3_restart_file)
-set(_restart sample.restart)
-compare(restart_keeps_size_effect split_size3 second_size3 0 ${_after})
-add_test(NAME ${_t}restart_size_effect_matters
-         COMMAND thmc_lammps_compare_tables ${_runs}/second_size3.txt ${_runs}/second_size3_as_30.txt 0
-                 ${_counts} ${_after})
-set_tests_properties(${_t}restart_size_effect_matters PROPERTIES
-                     FIXTURES_REQUIRED "second_size3;second_size3_as_30"
-                     PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
+# restart_carries(TAG SETTING WRITE OVERRIDE): a restart written with the pair_style arguments WRITE
+# (given as -var assignments, with update 100: every intact bond takes the hydrate properties of its
+# environment every 100 steps, so the setting in force after the restart shows in the table)
+# continues with them: the same table, to the bit, as the second run of one process
+# (restart_keeps_SETTING). OVERRIDE after read_restart changes the setting, and that differs
+# (restart_SETTING_matters: compare_tables must report differences, or the first comparison would
+# not see the setting).
+function(restart_carries tag setting write override)
+  set(_restart ${tag}.restart)
+  run_sample(split_${tag} 1 -var mode split ${write} -var update 100)
+  run_sample(first_${tag} 1 -var mode first ${write} -var update 100)
+  set_tests_properties(${_t}run_first_${tag} PROPERTIES FIXTURES_SETUP "first_${tag};${tag}_restart_file")
+  run_sample(second_${tag} 1 -var mode second)
+  run_sample(second_${tag}_overridden 1 -var mode second ${override})
+  set_tests_properties(${_t}run_second_${tag} ${_t}run_second_${tag}_overridden PROPERTIES
+                       FIXTURES_REQUIRED ${tag}_restart_file)
+  compare(restart_keeps_${setting} split_${tag} second_${tag} 0 ${_after})
+  add_test(NAME ${_t}restart_${setting}_matters
+           COMMAND thmc_lammps_compare_tables ${_runs}/second_${tag}.txt ${_runs}/second_${tag}_overridden.txt 0
+                   ${_counts} ${_after})
+  set_tests_properties(${_t}restart_${setting}_matters PROPERTIES
+                       FIXTURES_REQUIRED "second_${tag};second_${tag}_overridden"
+                       PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
+endfunction()
 
+# 2a. The reading of L across a restart: written with `normalisation exact`, overridden by
+#     `pair_style thmc normalisation published`.
+restart_carries(exact normalisation "-var;normalisation;exact" "-var;restart_normalisation;published")
+# 2a'. The size effect across a restart: written with `size_effect constant 3`, overridden by
+#     `pair_style thmc size_effect constant 30`.
+restart_carries(size3 size_effect "-var;size_effect;constant 3" "-var;restart_size_effect;constant 30")
 
 # 2d. The restart with `normalisation geometric` (pair thmc's default reading: bonds about 9x weaker
 #     than published, 250 of the 1301 break, most in a cascade from step 1850 to 2200), written at

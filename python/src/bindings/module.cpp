@@ -28,26 +28,30 @@ void raise_invalid(const std::string& message, const std::string& parameter, boo
   PyErr_SetObject(invalid_argument_type, exc.ptr());
 }
 
+/// A new exception (or warning) class thmc.<name> deriving from base, kept for the module's lifetime.
+PyObject* add_exception_type(py::module_& m, const char* name, const char* doc, PyObject* base) {
+  PyObject* type = PyErr_NewExceptionWithDoc((std::string("thmc.") + name).c_str(), doc, base, nullptr);
+  if (type == nullptr) throw py::error_already_set();
+  m.attr(name) = py::handle(type);
+  return type;
+}
+
 }  // namespace
 
 void register_errors(py::module_& m) {
-  invalid_argument_type = PyErr_NewExceptionWithDoc(
-      "thmc.InvalidArgument",
+  invalid_argument_type = add_exception_type(
+      m, "InvalidArgument",
       "Invalid input to a thmc function (a ValueError). The message names the parameter, its value and unit and "
       "the requirement. Attributes: parameter (str), value (float or None) and index (tuple: the first invalid "
       "element of an array input, or None).",
-      PyExc_ValueError, nullptr);
-  if (invalid_argument_type == nullptr) throw py::error_already_set();
-  m.attr("InvalidArgument") = py::handle(invalid_argument_type);
-  fitted_range_warning_type = PyErr_NewExceptionWithDoc(
-      "thmc.FittedRangeWarning",
+      PyExc_ValueError);
+  fitted_range_warning_type = add_exception_type(
+      m, "FittedRangeWarning",
       "An accepted input outside the data the correlations were fitted on (a UserWarning; docs/physics.md 17). "
       "One warning per cause and call site (Python's default filter); the message names the cause "
       "(thmc.Caveat) and says what is extrapolated. Silence it with warnings.simplefilter('ignore', "
       "thmc.FittedRangeWarning), or make it an error with 'error'.",
-      PyExc_UserWarning, nullptr);
-  if (fitted_range_warning_type == nullptr) throw py::error_already_set();
-  m.attr("FittedRangeWarning") = py::handle(fitted_range_warning_type);
+      PyExc_UserWarning);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
