@@ -24,6 +24,8 @@ foreach(source IN LISTS THMC_TEST_SOURCES)
     target_link_libraries(${name} PRIVATE Eigen3::Eigen)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # the project's notes, for tests that check a table of the docs against the library's
+  target_compile_definitions(${name} PRIVATE THMC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()
 

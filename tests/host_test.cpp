@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 
@@ -339,10 +341,10 @@ TEST(ValidateState, RejectsNonFiniteFieldsNamingThem) {
 
   Full::State t = s;
   t.bond_shear_force.y = kNaN;
-  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond_shear_force", "must be finite");
+  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond_shear_force.y", "N (must be finite)");
   t = s;
   t.normal.z = HUGE_VAL;
-  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.normal", "must be finite");
+  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.normal.z", "must be finite");
   t = s;
   t.bond_normal_force = -kNaN;
   thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond_normal_force", "N (must be finite)");
@@ -354,11 +356,93 @@ TEST(ValidateState, RejectsNonFiniteFieldsNamingThem) {
   thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.particle_twisting_moment");
   t = s;
   t.bond_rolling_moment.x = kNaN;
-  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond_rolling_moment");
+  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond_rolling_moment.x");
 
   thmc::ContactModel<float, thmc::feature::all>::State fs{};
   fs.bond_youngs_modulus = std::numeric_limits<float>::quiet_NaN();
   thmc_test::expect_invalid([&] { thmc::validate_state(fs); }, "state.bond_youngs_modulus");
+}
+
+// Inside its unit's physical range (thmc::unit_ranges, docs/physics.md section 17) every state
+// field is accepted, beyond it refused naming the field, the component and the bound; the normal
+// must be a unit vector or zero. The bounds here are written out from the docs' table.
+TEST(ValidateState, RefusesFieldsOutsideTheirPhysicalRange) {
+  const Full::State s = Full::create_bond(Full::State{}, thmc_test::test_bond());
+  Full::State t = s;
+  t.bond_shear_force.z = -1e12;  // the bound itself (N)
+  t.bond.normal_stiffness = 1e-14;  // the floor (N/m)
+  t.bond.rolling_stiffness = 0;     // zero is always allowed
+  t.gap = 1e4;                      // m
+  EXPECT_NO_THROW(thmc::validate_state(t));
+  t = s;
+  t.bond_shear_force.z = -2e12;
+  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond_shear_force.z",
+                            "must be at most 1e+12 N in magnitude");
+  t = s;
+  t.bond.normal_stiffness = 1e-300;  // a stiffness that divides an energy to infinity
+  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond.normal_stiffness",
+                            "0 or at least 1e-14 N/m");
+  t = s;
+  t.bond.bond_radius = 1e306;
+  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.bond.bond_radius", "at most 10000 m");
+  t = s;
+  t.normal = {0.6, 0.8, 1e-3};  // |n|^2 - 1 = 1e-6: a unit vector to rounding
+  EXPECT_NO_THROW(thmc::validate_state(t));
+  t.normal = {1.3906711615669959e-309, -6.9244587767109532e+274, 0};  // a fuzz finding: finite, not unit
+  thmc_test::expect_invalid([&] { thmc::validate_state(t); }, "state.normal |n|", "must be a unit vector");
+  t.normal = {0, 0, 0};  // a fresh contact
+  EXPECT_NO_THROW(thmc::validate_state(t));
+
+  thmc::ContactModel<float, thmc::feature::all>::State fs{};
+  fs.bond_youngs_modulus = 1e-5f;  // below the modulus floor, 1e-3 Pa
+  thmc_test::expect_invalid([&] { thmc::validate_state(fs); }, "state.bond_youngs_modulus", "at least 0.001 Pa");
+}
+
+TEST(ValidateState, KinematicsTimeStepAndParametersHavePhysicalRangesToo) {
+  using thmc_test::expect_invalid;
+  const Full::Parameters p{};
+  const Full::State s{};
+  thmc::PairKinematics<double> k{};
+  k.position_j = {2e-4, 0, 0};
+  k.radius_i = k.radius_j = 1e-4;
+  EXPECT_NO_THROW(thmc::checked_step<Full>(p, s, k, 1e-8, 0));
+  auto bad = k;
+  bad.velocity_j.x = 2e4;
+  expect_invalid([&] { thmc::checked_step<Full>(p, s, bad, 1e-8, 0); }, "kinematics.velocity_j.x",
+                 "at most 10000 m/s in magnitude");
+  bad = k;
+  bad.angular_velocity_i.y = -1e11;
+  expect_invalid([&] { thmc::checked_step<Full>(p, s, bad, 1e-8, 0); }, "kinematics.angular_velocity_i.y",
+                 "at most 1e+10 rad/s");
+  expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 10.0, 0); }, "dt", "at most 1 s");
+  auto bad_p = p;
+  bad_p.particle.youngs_modulus = 7e13;  // 70 TPa: GPa typed as MPa twice over
+  expect_invalid([&] { thmc::validate(bad_p); }, "particle.youngs_modulus", "at most 1e+13 Pa");
+  bad_p = p;
+  bad_p.particle.stiffness_ratio = 1e-310;  // a fuzz finding of the past: K_sp = K_np / xi overflows
+  expect_invalid([&] { thmc::validate(bad_p); }, "particle.stiffness_ratio", "0 or at least 1e-06");
+}
+
+// docs/physics.md section 17 gives the physical ranges as a table; it must be thmc::unit_ranges.
+TEST(ValidateState, TheDocsTableIsTheLibrarysTable) {
+  std::ifstream docs(THMC_DOCS_DIR "/physics.md");
+  ASSERT_TRUE(docs) << THMC_DOCS_DIR "/physics.md";
+  const std::string text((std::istreambuf_iterator<char>(docs)), std::istreambuf_iterator<char>());
+  std::size_t rows = 0;
+  for (const thmc::UnitRange& r : thmc::unit_ranges) {
+    const std::string unit = r.unit[0] ? std::string("`") + r.unit + "`" : std::string("(none)");
+    const std::string row = "| " + unit + " | " + thmc::shortest_decimal(r.limit) + " | " +
+                            thmc::shortest_decimal(r.floor) + " | " + r.basis + " |\n";
+    EXPECT_NE(text.find(row), std::string::npos) << "docs/physics.md lacks the row\n" << row;
+    ++rows;
+  }
+  const std::size_t table = text.find("| unit | limit | floor |");
+  ASSERT_NE(table, std::string::npos);
+  std::size_t lines = 0;  // the docs' rows after the header and its rule
+  for (std::size_t at = text.find('\n', text.find('\n', table) + 1) + 1; text.compare(at, 2, "| ") == 0;
+       at = text.find('\n', at) + 1)
+    ++lines;
+  EXPECT_EQ(lines, rows);
 }
 
 TEST(ValidateState, RejectsOutOfRangeCodes) {
@@ -421,14 +505,14 @@ TEST(CheckedStep, RejectsBadInputNamingTheParameter) {
   expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 1e-8, 0); }, "kinematics.radius_j", "must be > 0");
   k = good;
   k.velocity_i.y = kNaN;
-  expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 1e-8, 0); }, "kinematics.velocity_i", "must be finite");
+  expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 1e-8, 0); }, "kinematics.velocity_i.y", "m/s (must be finite)");
   k = good;
   k.angular_velocity_j.z = HUGE_VAL;
-  expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 1e-8, 0); }, "kinematics.angular_velocity_j",
-                 "must be finite");
+  expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 1e-8, 0); }, "kinematics.angular_velocity_j.z",
+                 "rad/s (must be finite)");
   k = good;
   k.position_i.x = kNaN;
-  expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 1e-8, 0); }, "kinematics.position_i", "must be finite");
+  expect_invalid([&] { thmc::checked_step<Full>(p, s, k, 1e-8, 0); }, "kinematics.position_i.x", "must be finite");
   expect_invalid([&] { thmc::checked_step<Full>(p, s, good, -1e-8, 0); }, "dt", "s (must be >= 0)");
   expect_invalid([&] { thmc::checked_step<Full>(p, s, good, kNaN, 0); }, "dt", "must be finite");
   // Parameters and state are checked too.
@@ -437,7 +521,7 @@ TEST(CheckedStep, RejectsBadInputNamingTheParameter) {
   expect_invalid([&] { thmc::checked_step<Full>(bad_p, s, good, 1e-8, 0); }, "particle.friction", "must be >= 0");
   Full::State bad_s = s;
   bad_s.particle_shear_force.x = kNaN;
-  expect_invalid([&] { thmc::checked_step<Full>(p, bad_s, good, 1e-8, 0); }, "state.particle_shear_force");
+  expect_invalid([&] { thmc::checked_step<Full>(p, bad_s, good, 1e-8, 0); }, "state.particle_shear_force.x");
 }
 
 }  // namespace

@@ -347,8 +347,9 @@ std::string run_case(Random& r, Counts& counts, bool exact_mirror) {
       Model::stiffness(params, stiff_state, a.k.radius_i, a.k.radius_j, Real(-0.05 * rmin)),
       {a.mass_i, a.inertia_i, Real(ri)}, {a.mass_j, a.inertia_j, Real(rj)});
   const Real dt = dt_crit * Real(r.log_uniform(0.01, 1));
-  // Relative motion per step up to 1 % of the smaller radius (so contacts open, close and slide).
-  const double v = r.log_uniform(1e-6, 1e-2) * rmin / double(dt);
+  // Relative motion per step up to 1 % of the smaller radius (so contacts open, close and slide),
+  // at speeds a grain can have (at most 1e3 m/s: inside the physical range of m/s, thmc::unit_ranges).
+  const double v = std::fmin(r.log_uniform(1e-6, 1e-2) * rmin / double(dt), 1e3);
   a.k.velocity_i = r.ball<Real>(v);
   a.k.velocity_j = r.ball<Real>(v);
   a.k.angular_velocity_i = r.ball<Real>(v / ri);

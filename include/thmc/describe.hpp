@@ -38,7 +38,69 @@ struct FieldInfo {
   Mirror mirror;
   const char* meaning;
   int codes = 0;     ///< an enum field: the number of valid codes 0 .. codes - 1
+  bool direction = false;  ///< a unit vector, or zero where there is none yet (the contact normal)
 };
+
+// ---- physical ranges ----
+
+/// The physical range of every quantity of one SI unit that a state, kinematics, time step or
+/// parameter holds: |v| <= limit (each component of a vector), and v = 0 or |v| >= floor (the
+/// floor keeps quotients by stiffnesses and moduli finite). validate_state, validate(kinematics),
+/// validate_time_step and validate(params) refuse values outside it; inside it the unchecked
+/// kernels' results are finite, in double and in float (docs/physics.md section 17, "Physical
+/// ranges"; tests/fuzz: fuzz_kernel runs FUZZ_STRICT).
+struct UnitRange {
+  const char* unit;
+  double limit;
+  double floor;
+  const char* basis;  ///< what the bounds leave room for
+};
+
+/// One row per unit (an unlisted unit has no bound but finiteness).
+inline constexpr UnitRange unit_ranges[] = {
+    {"m", 1e4, 0, "lengths: radii, gaps and positions of grains and domains up to 10 km"},
+    {"m/s", 1e4, 0, "velocities: beyond any impact of grains (the speed of sound in rock is 6e3 m/s)"},
+    {"rad/s", 1e10, 0, "angular velocities: a 1 um grain whose surface moves at 1e4 m/s"},
+    {"s", 1, 0, "time steps: a second (explicit steps of grain contacts are microseconds)"},
+    {"N", 1e12, 0, "forces: the weight of a 300 m block of rock"},
+    {"N m", 1e12, 0, "moments: a force of 1e12 N on a lever of 1 m"},
+    {"N/m", 1e16, 1e-14, "stiffnesses: 2 E R for E = 1e12 Pa (diamond) and R = 5 km; above 1e-14 N/m"},
+    {"N m/rad", 1e16, 1e-14, "rotational stiffnesses: as the stiffnesses"},
+    {"Pa", 1e13, 1e-3, "moduli and strengths: ten times diamond's modulus; a solid's modulus above 1 mPa"},
+    {"", 1e6, 1e-6, "dimensionless parameters (ratios, coefficients): between 1e-6 and 1e6, or 0"},
+};
+
+namespace detail {
+constexpr bool same_text(const char* a, const char* b) noexcept {
+  while (*a != '\0' && *a == *b) ++a, ++b;
+  return *a == *b;
+}
+}  // namespace detail
+
+/// The row of unit_ranges for `unit`; {unit, +inf, 0} for a unit without one.
+constexpr UnitRange unit_range(const char* unit) noexcept {
+  for (const UnitRange& r : unit_ranges)
+    if (detail::same_text(r.unit, unit)) return r;
+  return {unit, HUGE_VAL, 0, "finite"};
+}
+
+/// Whether a finite magnitude |v| lies in r.
+constexpr bool in_unit_range(double magnitude, const UnitRange& r) noexcept {
+  return magnitude <= r.limit && (magnitude == 0 || magnitude >= r.floor);
+}
+
+/// The requirement of r as the messages say it.
+inline std::string unit_range_requirement(const UnitRange& r) {
+  std::string s = "must be at most " + detail::shortest_decimal(r.limit) + (r.unit[0] ? " " : "") + r.unit +
+                  " in magnitude";
+  if (r.floor > 0)
+    s += ", and 0 or at least " + detail::shortest_decimal(r.floor) + (r.unit[0] ? " " : "") + r.unit;
+  return s + " (the physical range of " + (r.unit[0] ? r.unit : "dimensionless") + " quantities: " + r.basis +
+         "; docs/physics.md section 17)";
+}
+
+/// A direction field's tolerance: | |n|^2 - 1 | <= direction_tolerance (float rounding is 1e-7).
+inline constexpr double direction_tolerance = 1e-4;
 
 // ---- fields ----
 
@@ -58,6 +120,19 @@ void for_each_field(State& state, Visitor&& visit) {
 template <class Visitor, class First, class... Rest>
 void for_each_field_of(Visitor&& visit, First& first, Rest&... rest) {
   std::remove_const_t<First>::visit_fields(visit, first, rest...);
+}
+
+/// In a type's visit_fields: visits the fields of a nested described struct (one member of each
+/// s) with their names qualified, "<prefix><name>" ("size_effect.kind"). The name lives for the
+/// call of visit (a visitor that keeps names copies them).
+template <class V, class First, class... Rest>
+void visit_nested(V& visit, const char* prefix, First& first, Rest&... rest) {
+  auto qualified = [&visit, prefix](FieldInfo f, auto&... v) {
+    const std::string name = std::string(prefix) + f.name;
+    f.name = name.c_str();
+    visit(f, v...);
+  };
+  std::remove_const_t<First>::visit_fields(qualified, first, rest...);
 }
 
 namespace detail {
@@ -134,11 +209,23 @@ constexpr auto parameter_table() {
   return ParameterTable<Params>::table();
 }
 
-/// Checks one value against its entry; throws thmc::invalid_argument naming `qualified_name`.
+/// Why `value` is not a value of the parameter `info` (finite, its table's range, then its unit's
+/// physical range); empty when it is one.
+template <class Params, class Real>
+std::string parameter_problem(const ParameterInfo<Params, Real>& info, Real value) {
+  if (!std::isfinite(value)) return "must be finite";
+  if (!info.range.contains(value)) return info.range.requirement();
+  const UnitRange physical = unit_range(info.unit);
+  if (!in_unit_range(std::fabs(double(value)), physical)) return unit_range_requirement(physical);
+  return "";
+}
+
+/// Checks one value against its entry and its unit's physical range; throws
+/// thmc::invalid_argument naming `qualified_name`.
 template <class Params, class Real>
 void check_parameter(const ParameterInfo<Params, Real>& info, Real value, const char* qualified_name) {
-  detail::require_finite(qualified_name, value, info.unit);
-  if (!info.range.contains(value)) detail::throw_invalid(qualified_name, value, info.unit, info.range.requirement());
+  const std::string why = parameter_problem(info, value);
+  if (!why.empty()) detail::throw_invalid(qualified_name, value, info.unit, why);
 }
 
 /// Validates every entry of Params' table, names qualified by the table's prefix.

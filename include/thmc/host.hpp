@@ -8,9 +8,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstddef>
+#include <cstring>
 #include <initializer_list>
+#include <limits>
+#include <utility>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "thmc/bond/geometry.hpp"
 #include "thmc/bond/properties.hpp"
@@ -208,84 +212,213 @@ THMC_HD inline ContactFrame<Real> plane_contact_frame(const Vec3<Real>& position
 }
 
 namespace detail {
-/// Whether one described field passes validate_state's checks: reals finite, codes in range.
+/// The physical range of each described field of Object, in field order (found once per type).
+template <class Object>
+const std::vector<UnitRange>& field_ranges() {
+  static const std::vector<UnitRange> ranges = [] {
+    std::vector<UnitRange> r;
+    const Object o{};
+    for_each_field(o, [&r](const FieldInfo& f, const auto&) { r.push_back(unit_range(f.unit)); });
+    return r;
+  }();
+  return ranges;
+}
+
+/// One real's range as an interval of the bits of |v| (IEEE 754 magnitudes order as their bits):
+/// |v| is 0 or in [floor, limit] iff (bits - lo) <= span, unsigned, or bits == 0. NaN and inf
+/// lie above every limit.
+template <class Bits>
+struct BitRange {
+  std::size_t offset;
+  Bits lo, span;
+};
+
+/// What validate_state checks of an Object, as flat lists of byte offsets (built once per type
+/// from its description): a valid input then costs a few integer operations per real.
+struct FieldChecks {
+  std::vector<BitRange<std::uint64_t>> doubles;  ///< each double, each component of a vector
+  std::vector<BitRange<std::uint32_t>> floats;   ///< the same for float
+  std::vector<std::pair<std::size_t, int>> codes;         ///< one-byte codes: offset, count
+  std::vector<std::pair<std::size_t, bool>> directions;   ///< offset of x, single precision
+};
+
+template <class Real, class Bits>
+BitRange<Bits> bit_range(std::size_t offset, const UnitRange& r) noexcept {
+  const Real limit = Real(r.limit) <= Real(r.limit) ? Real(r.limit) : std::numeric_limits<Real>::max();
+  const Real floor = Real(r.floor);
+  Bits lo, hi;
+  std::memcpy(&lo, &floor, sizeof lo);
+  std::memcpy(&hi, &limit, sizeof hi);
+  return {offset, lo, Bits(hi - lo)};
+}
+
+template <class Object>
+const FieldChecks& field_checks() {
+  static const FieldChecks checks = [] {
+    FieldChecks c;
+    const Object o{};
+    const char* base = reinterpret_cast<const char*>(&o);
+    const auto add_real = [&c, base](const auto& x, const UnitRange& r) {
+      using R = std::remove_cv_t<std::remove_reference_t<decltype(x)>>;
+      const std::size_t at = std::size_t(reinterpret_cast<const char*>(&x) - base);
+      if constexpr (sizeof(R) == sizeof(float))
+        c.floats.push_back(bit_range<R, std::uint32_t>(at, r));
+      else
+        c.doubles.push_back(bit_range<R, std::uint64_t>(at, r));
+    };
+    for_each_field(o, [&](const FieldInfo& f, const auto& v) {
+      using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
+      const UnitRange r = unit_range(f.unit);
+      if constexpr (std::is_floating_point_v<V>) {
+        add_real(v, r);
+      } else if constexpr (std::is_enum_v<V>) {
+        static_assert(sizeof(V) == 1, "thmc: a state's codes are one byte (thmc::Code)");
+        c.codes.push_back({std::size_t(reinterpret_cast<const char*>(&v) - base), f.codes});
+      } else if constexpr (!std::is_integral_v<V>) {
+        if (f.direction)
+          c.directions.push_back({std::size_t(reinterpret_cast<const char*>(&v.x) - base), sizeof v.x == sizeof(float)});
+        else
+          add_real(v.x, r), add_real(v.y, r), add_real(v.z, r);
+      }
+    });
+    return c;
+  }();
+  return checks;
+}
+
+template <class Bits>
+inline bool bits_in_range(const char* base, const std::vector<BitRange<Bits>>& ranges) noexcept {
+  constexpr Bits magnitude = Bits(~Bits(0)) >> 1;
+  bool ok = true;
+  for (const BitRange<Bits>& e : ranges) {
+    Bits b;
+    std::memcpy(&b, base + e.offset, sizeof b);
+    b &= magnitude;
+    ok &= (Bits(b - e.lo) <= e.span) | (b == 0);
+  }
+  return ok;
+}
+
+template <class R>
+inline double direction_norm2(const char* at) noexcept {
+  R x[3];
+  std::memcpy(x, at, sizeof x);
+  return double(x[0]) * double(x[0]) + double(x[1]) * double(x[1]) + double(x[2]) * double(x[2]);
+}
+
+/// Whether every field of object passes validate_state's checks (fields_valid is the fast walk,
+/// throw_for_invalid_field the one that names the first failure).
+template <class Object>
+bool fields_valid(const Object& object) noexcept {
+  const FieldChecks& c = field_checks<Object>();
+  const char* base = reinterpret_cast<const char*>(&object);
+  bool ok = bits_in_range(base, c.doubles) & bits_in_range(base, c.floats);
+  for (const auto& [offset, codes] : c.codes) ok &= int(static_cast<unsigned char>(base[offset])) < codes;
+  for (const auto& [offset, single] : c.directions) {
+    const double n2 = single ? direction_norm2<float>(base + offset) : direction_norm2<double>(base + offset);
+    ok &= std::isfinite(n2) && (n2 == 0 || std::fabs(n2 - 1) <= direction_tolerance);
+  }
+  return ok;
+}
+
+/// Finite and in r (NaN and inf fail the first comparison).
+template <class Real>
+THMC_INLINE bool real_in_range(Real v, const UnitRange& r) noexcept {
+  const double a = std::fabs(double(v));
+  return (a <= r.limit) & ((a >= r.floor) | (a == 0));  // no branches: a valid input costs a few comparisons
+}
+
+/// Whether one described field passes validate_state's checks: reals finite and in their unit's
+/// physical range (unit_ranges), a direction a unit vector or zero, codes in range.
 template <class V>
-bool field_is_valid(const FieldInfo& f, const V& v) noexcept {
+THMC_INLINE bool field_is_valid(const FieldInfo& f, const UnitRange& r, const V& v) noexcept {
   if constexpr (std::is_floating_point_v<V>) {
-    return std::isfinite(v);
+    return real_in_range(v, r);
   } else if constexpr (std::is_enum_v<V>) {
     const long long code = static_cast<long long>(v);
     return code >= 0 && code < f.codes;
   } else if constexpr (std::is_integral_v<V>) {
     return true;
+  } else if (f.direction) {
+    const double n2 = double(v.x) * double(v.x) + double(v.y) * double(v.y) + double(v.z) * double(v.z);
+    return std::isfinite(n2) && (n2 == 0 || std::fabs(n2 - 1) <= direction_tolerance);
   } else {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    return real_in_range(v.x, r) & real_in_range(v.y, r) & real_in_range(v.z, r);
   }
 }
 
-/// Throws for the first field of `object` that fails field_is_valid, naming it "<prefix><field>".
+/// Throws for a real of field `name` outside r.
+template <class Real>
+void require_in_unit_range(const char* name, Real v, const UnitRange& r) {
+  require_finite(name, v, r.unit);
+  if (!real_in_range(v, r)) throw_invalid(name, v, r.unit, unit_range_requirement(r));
+}
+
+/// Throws for the first field of `object` that fails field_is_valid, naming it "<prefix><field>"
+/// (a vector's component as "<prefix><field>.x").
 template <class Object>
 void throw_for_invalid_field(const Object& object, const char* prefix) {
-  for_each_field(object, [prefix](const FieldInfo& f, const auto& v) {
+  std::size_t index = 0;
+  for_each_field(object, [prefix, &index](const FieldInfo& f, const auto& v) {
     using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
-    if (field_is_valid(f, v)) return;
+    const UnitRange& r = field_ranges<Object>()[index++];
+    if (field_is_valid(f, r, v)) return;
     const std::string name = std::string(prefix) + f.name;
     if constexpr (std::is_floating_point_v<V>) {
-      require_finite(name.c_str(), v, f.unit);
+      require_in_unit_range(name.c_str(), v, r);
     } else if constexpr (std::is_enum_v<V>) {
       const long long code = static_cast<long long>(v);
       throw_invalid(name.c_str(), code, "", "must be a code from 0 to " + std::to_string(f.codes - 1));
     } else if constexpr (!std::is_integral_v<V>) {
-      require_finite(name.c_str(), v.x, f.unit);
-      require_finite(name.c_str(), v.y, f.unit);
-      require_finite(name.c_str(), v.z, f.unit);
+      if (f.direction) {
+        require_finite((name + ".x").c_str(), v.x, "");
+        require_finite((name + ".y").c_str(), v.y, "");
+        require_finite((name + ".z").c_str(), v.z, "");
+        const double n2 = double(v.x) * double(v.x) + double(v.y) * double(v.y) + double(v.z) * double(v.z);
+        throw_invalid((name + " |n|").c_str(), std::sqrt(n2), "",
+                      "must be a unit vector, or zero where there is none yet, to " +
+                          shortest_decimal(direction_tolerance) + " in |n|^2");
+      }
+      require_in_unit_range((name + ".x").c_str(), v.x, r);
+      require_in_unit_range((name + ".y").c_str(), v.y, r);
+      require_in_unit_range((name + ".z").c_str(), v.z, r);
     }
   });
 }
 
-/// Every field of a described struct valid: one walk without building names, so a valid input
-/// costs a few comparisons per field; the names are built only to report a failure.
+/// Every field of a described struct valid: one walk over flat offsets without building names,
+/// so a valid input costs a few comparisons per real; the names are built only to report a failure.
 template <class Object>
 void require_valid_fields(const Object& object, const char* prefix) {
-  bool valid = true;
-  for_each_field(object, [&valid](const FieldInfo& f, const auto& v) { valid = valid && field_is_valid(f, v); });
-  if (!valid) throw_for_invalid_field(object, prefix);
+  if (!fields_valid(object)) throw_for_invalid_field(object, prefix);
 }
 }  // namespace detail
 
-/// Checks a state read from outside (a file, Python, another process): every real field finite,
-/// every code in range. Throws thmc::invalid_argument naming "state.<field>".
+/// Checks a state read from outside (a file, Python, another process): every real field finite
+/// and in its unit's physical range (unit_ranges), the normal a unit vector or zero, every code
+/// in range. Throws thmc::invalid_argument naming "state.<field>".
 template <class State>
 void validate_state(const State& s) {
   detail::require_valid_fields(s, "state.");
 }
 
-/// Checks kinematics: every field finite, radii > 0, centres distinct. Throws naming
-/// "kinematics.<field>".
+/// Checks kinematics: every field finite and in its unit's physical range, radii > 0, centres
+/// distinct. Throws naming "kinematics.<field>".
 template <class Real>
 void validate(const PairKinematics<Real>& k) {
-  bool valid = k.radius_i > Real(0) && k.radius_j > Real(0);
-  for_each_field(k, [&valid](const FieldInfo& f, const auto& v) { valid = valid && detail::field_is_valid(f, v); });
-  if (!valid)  // report the first bad field, in field order (the radii last, > 0)
-    for_each_field(k, [](const FieldInfo& f, const auto& v) {
-      const std::string name = std::string("kinematics.") + f.name;
-      if constexpr (std::is_floating_point_v<std::remove_cv_t<std::remove_reference_t<decltype(v)>>>) {
-        detail::require_positive(name.c_str(), v, f.unit);
-      } else {
-        detail::require_finite(name.c_str(), v.x, "");
-        detail::require_finite(name.c_str(), v.y, "");
-        detail::require_finite(name.c_str(), v.z, "");
-      }
-    });
+  detail::require_positive("kinematics.radius_i", k.radius_i, "m");
+  detail::require_positive("kinematics.radius_j", k.radius_j, "m");
+  detail::require_valid_fields(k, "kinematics.");
   const Real distance = norm(k.position_j - k.position_i);
   if (!(distance > Real(0)))
     detail::throw_invalid("centre distance |position_j - position_i|", distance, "m", "must be > 0");
 }
 
-/// A host's time step: finite and >= 0 ("dt", s).
+/// A host's time step: finite, >= 0 and in the physical range of "s" (unit_ranges) ("dt", s).
 template <class Real>
 void validate_time_step(Real dt) {
   detail::require_non_negative("dt", dt, "s");
+  detail::require_in_unit_range("dt", dt, unit_range("s"));
 }
 
 /// Model::step with every input checked first (parameters, state, kinematics, dt >= 0 finite):

@@ -40,7 +40,7 @@ struct LawState : FrameState<L>,
   /// Every field: the normal, then the particle part's, the bond part's, the damping part's.
   template <class V, class... S>
   static void visit_fields(V& visit, S&... s) {
-    visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step"}, s.normal...);
+    visit(FieldInfo{"normal", "", Mirror::negate, "contact normal from i to j at the last step", 0, true}, s.normal...);
     visit(FieldInfo{"gap", "m", Mirror::keep, "surface gap at the last step"}, s.gap...);
     Particle::template StateOf<L>::visit_fields(visit, s...);
     Bond::template StateOf<L>::visit_fields(visit, s...);

@@ -163,7 +163,7 @@ def test_contact_law_input_errors():
     # refused by the step itself.
     with pytest.raises(thmc.InvalidArgument, match="kinematics.radius_j = -1e-04"):
         thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, -1e-4)
-    with pytest.raises(thmc.InvalidArgument, match="kinematics.velocity_i = nan") as err:
+    with pytest.raises(thmc.InvalidArgument, match="kinematics.velocity_i.x = nan") as err:
         thmc.make_kinematics(np.zeros((2, 3)), [0, 0, 2e-4], 1e-4, 1e-4, velocity_i=[[0, 0, 0], [nan, 0, 0]])
     assert err.value.index == (1,)
     edited = kin.copy()
@@ -176,11 +176,11 @@ def test_contact_law_input_errors():
         thmc.step(params, state, thmc.make_kinematics([0, 0, 0], [0, 0, 0], 1e-4, 1e-4), 1e-8)
     edited = kin.copy()
     edited["velocity_i"] = [nan, 0, 0]
-    with pytest.raises(thmc.InvalidArgument, match="kinematics.velocity_i = nan"):
+    with pytest.raises(thmc.InvalidArgument, match="kinematics.velocity_i.x = nan"):
         thmc.step(params, state, edited, 1e-8)
     bad = state.copy()
     bad["bond_shear_force"] = [0.0, nan, 0.0]
-    with pytest.raises(thmc.InvalidArgument, match="state.bond_shear_force = nan"):
+    with pytest.raises(thmc.InvalidArgument, match="state.bond_shear_force.y = nan"):
         thmc.step(params, bad, kin, 1e-8)
     bad = state.copy()
     bad["bond_status"] = 7
@@ -235,3 +235,31 @@ def test_unit_mistakes_are_refused_naming_the_likely_unit(call, parameter, hint)
     with pytest.raises(ValueError) as e:
         call()
     assert parameter in str(e.value) and hint in str(e.value), str(e.value)
+
+
+def test_fields_outside_their_physical_range_are_refused():
+    """Every field has a physical range by unit (docs/physics.md section 17): beyond it a state,
+    kinematics, dt or parameter is refused naming the field, its component and the bound."""
+    params = thmc.ContactParameters()
+    state = thmc.create_bond(thmc.contact_state("full"), thmc.bond_properties(1e-4, 1e-4, 0.0, H))
+    kin = thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, 1e-4)
+    thmc.step(params, state, kin, 1e-8)
+    bad = state.copy()
+    bad["bond_shear_force"] = [0.0, 0.0, -2e12]
+    with pytest.raises(thmc.InvalidArgument, match=r"state.bond_shear_force.z = -2e\+12 N \(must be at most 1e\+12 N"):
+        thmc.step(params, bad, kin, 1e-8)
+    bad = state.copy()
+    bad["normal"] = [0.0, 3.0, 0.0]
+    with pytest.raises(thmc.InvalidArgument, match=r"state.normal \|n\| = 3 \(must be a unit vector"):
+        thmc.step(params, bad, kin, 1e-8)
+    bad = state.copy()
+    bad["bond"]["normal_stiffness"] = 1e-300
+    with pytest.raises(thmc.InvalidArgument, match="0 or at least 1e-14 N/m"):
+        thmc.step(params, bad, kin, 1e-8)
+    with pytest.raises(thmc.InvalidArgument, match=r"kinematics.velocity_j.x = 20000 m/s \(must be at most 10000"):
+        thmc.make_kinematics([0, 0, 0], [0, 0, 2e-4], 1e-4, 1e-4, velocity_j=[2e4, 0, 0])
+    with pytest.raises(thmc.InvalidArgument, match=r"dt = 10 s \(must be at most 1 s"):
+        thmc.step(params, state, kin, 10.0)
+    params.particle.youngs_modulus = 7e13
+    with pytest.raises(thmc.InvalidArgument, match=r"particle.youngs_modulus = 7e\+13 Pa \(must be at most 1e\+13"):
+        thmc.step(params, state, kin, 1e-8)

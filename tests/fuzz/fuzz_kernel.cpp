@@ -2,8 +2,10 @@
 // contents that passed thmc::validate_state, with validated parameters and kinematics, for every
 // composition under test (linear and Hertz-Mindlin grains, with and without the bond, double and
 // float). The state is either the input's bytes verbatim or a physical state (fresh, or bonded
-// at formation) with some fields replaced by arbitrary values. For a few steps the forces and the
-// new state must be finite and the new state must pass validate_state again.
+// at formation) with some fields replaced by arbitrary values. Every input that passes the
+// library's checks lies in the physical range of its fields (thmc::unit_ranges): for a few steps
+// the forces, the stiffness and the new state must be finite, for as long as the state stays in
+// that range.
 #include <thmc/bond.hpp>
 
 #include "fuzz_models.hpp"
@@ -54,11 +56,41 @@ typename Model::State physical_state(fuzz::Input& in, const thmc::PairKinematics
   return s;
 }
 
+/// Takes kinematics and parameters of sand grains to the edges of their physical range (a field
+/// scaled by up to 1e8 either way or set to its unit's bound); what then fails the library's
+/// checks is not stepped.
+template <class Model, class Real>
+void to_the_edges(fuzz::Input& in, typename Model::Parameters& params, thmc::PairKinematics<Real>& kin) {
+  const auto scale = [&in](auto& v, const char* unit) {
+    const double limit = thmc::unit_range(unit).limit, floor = thmc::unit_range(unit).floor;
+    switch (in.choice(4)) {
+      case 0: v = v * Real(std::pow(10.0, in.within(-8, 8))); break;
+      case 1: v = v * Real(limit / (std::fabs(double(v)) > 0 ? std::fabs(double(v)) : 1.0)); break;
+      case 2: if (floor > 0) v = Real(floor); break;
+      default: break;
+    }
+  };
+  thmc::for_each_field(kin, [&](const thmc::FieldInfo& f, auto& v) {
+    if (in.choice(3) != 0) return;
+    if constexpr (std::is_floating_point_v<std::remove_reference_t<decltype(v)>>) {
+      scale(v, f.unit);
+    } else {
+      scale(v.x, f.unit), scale(v.y, f.unit), scale(v.z, f.unit);
+    }
+  });
+  const auto edge_table = [&](auto& p) {
+    for (const auto& e : thmc::parameter_table<std::remove_reference_t<decltype(p)>>())
+      if (in.choice(4) == 0) scale(p.*(e.member), e.unit);
+  };
+  edge_table(params.particle);
+  if constexpr (Model::has_bond) edge_table(params.bond);
+}
+
 template <class Model>
 void run(fuzz::Input& in) {
   using Real = fuzz::real_of<Model>;
   using State = typename Model::State;
-  const auto params = fuzz::draw_parameters<Model>(in, /*valid=*/true);
+  auto params = fuzz::draw_parameters<Model>(in, /*valid=*/true);
   thmc::PairKinematics<Real> kin = fuzz::draw_kinematics<Real>(in, /*valid=*/true);
   try {
     thmc::validate(params);
@@ -66,6 +98,16 @@ void run(fuzz::Input& in) {
   } catch (const thmc::invalid_argument& e) {
     std::fprintf(stderr, "%s\n", e.what());
     fuzz::fail("fuzz_kernel", "drawn parameters or kinematics not valid");
+  }
+  const bool edges = in.choice(4) == 0;
+  if (edges) {
+    to_the_edges<Model>(in, params, kin);
+    try {
+      thmc::validate(params);
+      thmc::validate(kin);
+    } catch (const thmc::invalid_argument&) {
+      return;  // outside the physical range: not an input the guarantee covers
+    }
   }
   State state{};
   if (in.choice(2) == 0) {
@@ -79,20 +121,14 @@ void run(fuzz::Input& in) {
   } catch (const thmc::invalid_argument&) {
     return;  // not a state the kernel is given
   }
-  // Outside moderate magnitudes a step may overflow (a reported limitation of validate_state):
-  // there only the sanitizers watch, unless FUZZ_STRICT=1.
-  const bool moderate_bond = [&] {
-    if constexpr (Model::has_bond) return fuzz::moderate_table(params.bond);
-    return true;
-  }();
-  const bool check = fuzz::strict() || (fuzz::moderate_fields(state) && fuzz::moderate_fields(kin) &&
-                                        fuzz::moderate_table(params.particle) && moderate_bond);
   fuzz::print_fields("kinematics", kin);
   fuzz::print_fields("state", state);
   const unsigned steps = 1 + in.choice(4);
   std::int64_t step_index = std::int64_t(in.bits32());
   for (unsigned n = 0; n < steps; ++n) {
-    const Real dt = n == 0 && in.choice(4) == 0 ? Real(0) : fuzz::to_real<Real>(in.within(1e-9, 1e-6));
+    const Real dt = n == 0 && in.choice(4) == 0 ? Real(0)
+                    : edges && in.choice(2) == 0 ? fuzz::to_real<Real>(std::pow(10.0, in.within(-15, 0)))
+                                                 : fuzz::to_real<Real>(in.within(1e-9, 1e-6));
     if constexpr (Model::has_environment_updates) {
       if (in.choice(4) == 0) {
         thmc::HydrateOptions<Real> options{};
@@ -100,7 +136,8 @@ void run(fuzz::Input& in) {
                                           fuzz::to_real<Real>(in.within(1e5, 3e7)),
                                           fuzz::to_real<Real>(in.within(0.0, 26.4))};
         state = Model::update_environment(state, thmc::hydrate_properties(env, options));
-        if (check) fuzz::expect_valid_state("update_environment", state);
+        fuzz::expect_valid_state("update_environment", state);
+        if (!fuzz::in_physical_range(state)) return;  // left the range the guarantee covers
       }
     }
     const auto r = Model::step(params, state, kin, dt, step_index);
@@ -108,22 +145,17 @@ void run(fuzz::Input& in) {
     const auto forces = Model::update(params, in_place, kin, dt, step_index);
     if (std::memcmp(&forces, &r.forces, sizeof forces) != 0 || fuzz::field_bits(in_place) != fuzz::field_bits(r.state))
       fuzz::fail("update", "differs from step()");
-    if (check) {
-      fuzz::expect_finite_forces("step", r.forces);
-      fuzz::expect_valid_state("step", r.state);
-      try {
-        thmc::validate_state(r.state);
-      } catch (const thmc::invalid_argument& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        fuzz::fail("step", "new state fails validate_state");
-      }
-      const auto k = Model::stiffness(params, r.state, kin.radius_i, kin.radius_j,
-                                      thmc::surface_gap(kin.position_i, kin.position_j, kin.radius_i, kin.radius_j));
-      fuzz::expect_finite("stiffness", "normal", k.normal);
-      fuzz::expect_finite("stiffness", "shear", k.shear);
-      fuzz::expect_finite("stiffness", "rolling", k.rolling);
-      fuzz::expect_finite("stiffness", "twisting", k.twisting);
-    }
+    fuzz::expect_finite_forces("step", r.forces);
+    fuzz::expect_valid_state("step", r.state);
+    const auto k = Model::stiffness(params, r.state, kin.radius_i, kin.radius_j,
+                                    thmc::surface_gap(kin.position_i, kin.position_j, kin.radius_i, kin.radius_j));
+    fuzz::expect_finite("stiffness", "normal", k.normal);
+    fuzz::expect_finite("stiffness", "shear", k.shear);
+    fuzz::expect_finite("stiffness", "rolling", k.rolling);
+    fuzz::expect_finite("stiffness", "twisting", k.twisting);
+    // A state at the edge of the physical range can step beyond it (a stored force of 1e12 N
+    // grows); the guarantee covers only inputs inside it, so the case ends there.
+    if (!fuzz::in_physical_range(r.state)) return;
     state = r.state;
     ++step_index;
     // the spheres move on with their velocities (leapfrog)

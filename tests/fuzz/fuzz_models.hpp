@@ -83,6 +83,8 @@ void draw_table(Input& in, Params& p, bool valid) {
       v = valid ? in.within(lo, hi) : in.real(lo, hi);
       if (valid && !e.range.contains(Real(v))) v = double(p.*(e.member));
     }
+    // valid: inside the unit's physical range too (thmc::unit_ranges)
+    if (valid && !thmc::in_unit_range(std::fabs(v), thmc::unit_range(e.unit))) v = double(p.*(e.member));
     p.*(e.member) = to_real<Real>(v);
   }
 }
@@ -156,39 +158,15 @@ void expect_valid_state(const char* function, const State& s) {
   });
 }
 
-/// The largest magnitude of a "moderate" number: products of a few of them stay finite.
-template <class Real>
-constexpr double moderate_limit() {
-  return std::is_same_v<Real, float> ? 1e12 : 1e50;
-}
-
-/// The smallest non-zero magnitude of a "moderate" number: quotients by it stay finite.
-template <class Real>
-constexpr double moderate_floor() {
-  return std::is_same_v<Real, float> ? 1e-20 : 1e-100;
-}
-
-template <class Real>
-bool moderate(Real v) {
-  const double a = std::fabs(double(v));
-  return a <= moderate_limit<Real>() && (a == 0 || a >= moderate_floor<Real>());
-}
-
-/// Whether every real of a described struct (state or kinematics) is moderate in magnitude.
-/// Outside that domain a step may overflow: with FUZZ_STRICT=1 that is a finding too, without
-/// it such inputs are skipped for the finiteness checks of the results (see tests/fuzz/README.md).
-template <class Object>
-bool moderate_fields(const Object& s) {
-  bool ok = true;
-  thmc::for_each_field(s, [&ok](const thmc::FieldInfo&, const auto& v) {
-    using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
-    if constexpr (std::is_floating_point_v<V>) {
-      ok = ok && moderate(v);
-    } else if constexpr (!std::is_enum_v<V> && !std::is_integral_v<V>) {
-      ok = ok && moderate(v.x) && moderate(v.y) && moderate(v.z);
-    }
-  });
-  return ok;
+/// Whether a state passes validate_state (each field in its physical range, thmc::unit_ranges).
+template <class State>
+bool in_physical_range(const State& s) {
+  try {
+    thmc::validate_state(s);
+    return true;
+  } catch (const thmc::invalid_argument&) {
+    return false;
+  }
 }
 
 /// The bits of every described field, in order (NaN-safe, padding-free comparison of states).
@@ -211,19 +189,6 @@ std::vector<unsigned long long> field_bits(const Object& s) {
     }
   });
   return bits;
-}
-
-/// Whether every parameter of a table is moderate.
-template <class Params>
-bool moderate_table(const Params& p) {
-  bool ok = true;
-  for (const auto& e : thmc::parameter_table<Params>()) ok = ok && moderate(p.*(e.member));
-  return ok;
-}
-
-inline bool strict() {
-  static const bool on = std::getenv("FUZZ_STRICT") != nullptr;
-  return on;
 }
 
 /// Prints every field of a described struct (FUZZ_TRACE=1), for reproducing a finding.
