@@ -506,20 +506,20 @@ void expect_described(const std::vector<std::string>& names, const std::vector<s
   Record r{};
   const auto fields = walk(r);
   std::vector<std::string> got_names, got_units;
-  std::size_t covered = 0, last_end = 0;
+  std::size_t last_end = 0;
   for (const Field& f : fields) {
     got_names.push_back(f.name);
     EXPECT_GE(f.offset, last_end) << f.name << ": not in declaration order";
+    EXPECT_LE(f.offset - last_end, sizeof(double) - 1) << "more than padding undescribed before " << f.name;
     last_end = f.offset + f.size;
-    covered += f.size;
   }
   thmc::for_each_field(r, [&](const thmc::FieldInfo& f, const auto&) { got_units.emplace_back(f.unit); });
   EXPECT_EQ(got_names, names);
   EXPECT_EQ(got_units, units);
-  EXPECT_LE(sizeof(Record) - covered, sizeof(double) - 1) << "more than padding undescribed";
+  EXPECT_LE(sizeof(Record) - last_end, sizeof(double) - 1) << "more than padding undescribed at the end";
 }
 
-TEST(RecordDescription, EnvironmentHydratePropertiesAndStiffness) {
+TEST(RecordDescription, EnvironmentHydrateOptionsPropertiesAndStiffness) {
   expect_described<thmc::Environment<double>>({"temperature", "pore_pressure", "salinity"}, {"K", "Pa", "wt%"});
   expect_described<thmc::HydrateProperties<double>>(
       {"youngs_modulus", "compressive_strength", "tensile_strength", "stability_distance", "zone"},
@@ -528,6 +528,24 @@ TEST(RecordDescription, EnvironmentHydratePropertiesAndStiffness) {
                                                   {"N/m", "N/m", "N m/rad", "N m/rad"});
   expect_described<thmc::SizeEffect<double>>({"kind", "alpha", "weibull_modulus", "reference_volume"},
                                              {"", "", "", "m^3"});
+  // HydrateOptions as a whole: its size effect nested, with qualified names.
+  expect_described<thmc::HydrateOptions<double>>(
+      {"normalisation", "size_effect.kind", "size_effect.alpha", "size_effect.weibull_modulus",
+       "size_effect.reference_volume", "tensile_solver"},
+      {"", "", "", "", "m^3", ""});
+  thmc::HydrateOptions<double> options{};
+  thmc::for_each_field(options, [](const thmc::FieldInfo& f, auto& v) {  // written through the walk
+    using V = std::remove_reference_t<decltype(v)>;
+    if constexpr (std::is_floating_point_v<V>) {
+      if (std::string(f.name) == "size_effect.alpha") v = 12.5;
+    } else if constexpr (std::is_enum_v<V>) {
+      if constexpr (std::is_same_v<V, thmc::TensileSolver>) v = thmc::TensileSolver::brent;
+      EXPECT_EQ(f.codes, std::string(f.name) == "size_effect.kind" ? 2 : std::string(f.name) == "normalisation" ? 3 : 4)
+          << f.name;
+    }
+  });
+  EXPECT_EQ(options.size_effect.alpha, 12.5);
+  EXPECT_EQ(options.tensile_solver, thmc::TensileSolver::brent);
   int zone_codes = -1;
   const thmc::HydrateProperties<double> h{};
   thmc::for_each_field(h, [&](const thmc::FieldInfo& f, const auto&) {

@@ -11,6 +11,7 @@
 #include "thmc/contact/particle.hpp"
 #include "thmc/contact/hertz_mindlin.hpp"
 #include "thmc/describe.hpp"
+#include "thmc/keys.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/bond.hpp"
 #include "thmc/compositions.hpp"

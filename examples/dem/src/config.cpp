@@ -7,16 +7,20 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <optional>
 #include <variant>
+
+#include <thmc/keys.hpp>
 
 namespace dem {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// A library parameter inside Config (thmc::ContactParameters: its particle and bond parts).
+// A library parameter inside Config (thmc::ContactParameters: its particle and bond parts), by
+// the library's key (name, unit, checks: thmc/keys.hpp).
 struct LibraryField {
-  std::function<double&(Config&)> ref;
+  thmc::ParameterKey<thmc::ContactParameters<double>> key;
 };
 
 // One configuration key: where it lives in Config, its unit, its allowed range or values.
@@ -31,21 +35,16 @@ struct Key {
   std::string (*domain)(double) = nullptr;  // the library's domain check (thmc/hydrate/domain.hpp), if any
 };
 
-// The keys of one library parameter table: the library's names ("particle.friction",
-// thmc::qualified_name), unit, range and meaning.
-template <class Params>
-std::vector<Key> library_keys(Params& (*group)(Config&), const char* skip = "") {
+// The keys of the library's parameters whose names start with `prefix` ("particle.", "bond."):
+// the library's names, units, checks and meanings.
+std::vector<Key> library_keys(const std::string& prefix, const std::string& skip = "") {
   std::vector<Key> k;
-  for (const auto& e : thmc::parameter_table<Params>()) {
-    if (std::string(e.name) == skip) continue;
-    const auto member = e.member;
-    k.push_back({thmc::qualified_name(e), LibraryField{[group, member](Config& c) -> double& { return group(c).*member; }},
-                 e.unit, e.range.lo, e.range.hi, e.range.lo_open, nullptr, e.meaning});
+  for (const auto& e : thmc::parameter_keys<double>(static_cast<const thmc::ContactParameters<double>*>(nullptr))) {
+    if (e.name.rfind(prefix, 0) != 0 || e.name == skip) continue;
+    k.push_back({e.name, LibraryField{e}, e.unit, 0, 0, false, nullptr, e.meaning});
   }
   return k;
 }
-thmc::ParticleParameters<double>& particle_of(Config& c) { return c.contact.particle; }
-thmc::BondParameters<double>& bond_of(Config& c) { return c.contact.bond; }
 
 std::vector<Key> make_keys() {
   std::vector<Key> k = {
@@ -119,9 +118,9 @@ std::vector<Key> make_keys() {
       if (k[n].name == name) return k.begin() + std::ptrdiff_t(n);
     return k.end();
   };
-  const std::vector<Key> grain = library_keys(&particle_of);
+  const std::vector<Key> grain = library_keys("particle.");
   k.insert(at("hydrate.enabled"), grain.begin(), grain.end());
-  const std::vector<Key> bond = library_keys(&bond_of, "radius_multiplier");
+  const std::vector<Key> bond = library_keys("bond.", "bond.radius_multiplier");
   k.insert(at("load.final_stress"), bond.begin(), bond.end());
   return k;
 }
@@ -135,17 +134,8 @@ const Key& find(const std::string& name, const std::string& origin) {
   for (const Key& k : keys())
     if (name == k.name) return k;
   // The closest key, when it is close (a typo, or the name in another group): "did you mean".
-  std::vector<std::string> names;
-  for (const Key& k : keys()) names.push_back(k.name);
-  const std::string best = thmc::closest_name(name, names);
-  const std::string hint = !best.empty() ? " (did you mean '" + best + "'?)" : " (thmc_dem --help lists the keys)";
-  throw config_error(origin + ": unknown key '" + name + "'" + hint);
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+  const std::string hint = thmc::did_you_mean(name, thmc::key_names(keys()));
+  throw config_error(origin + ": unknown key '" + name + "'" + (hint.empty() ? " (thmc_dem --help lists the keys)" : hint));
 }
 
 [[noreturn]] void bad(const Key& k, const std::string& value, const std::string& origin, const std::string& why) {
@@ -166,9 +156,9 @@ void check_range(const Key& k, double v, const std::string& text, const std::str
 
 void set(Config& c, const Key& k, const std::string& value, const std::string& origin) {
   if (auto d = std::get_if<double Config::*>(&k.field)) {
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0') bad(k, value, origin, "not a number");
+    const std::optional<double> number = thmc::parse_number(value);
+    if (!number) bad(k, value, origin, "not a number");
+    const double v = *number;
     check_range(k, v, value, origin);
     if (k.domain) {
       const std::string why = k.domain(v);
@@ -186,11 +176,11 @@ void set(Config& c, const Key& k, const std::string& value, const std::string& o
     else if (value == "false" || value == "0") c.**b = false;
     else bad(k, value, origin, "must be true or false");
   } else if (auto l = std::get_if<LibraryField>(&k.field)) {
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0') bad(k, value, origin, "not a number");
-    check_range(k, v, value, origin);
-    l->ref(c) = v;
+    const std::optional<double> v = thmc::parse_number(value);
+    if (!v) bad(k, value, origin, "not a number");
+    const std::string why = l->key.problem(*v);  // the library's checks of the parameter
+    if (!why.empty()) bad(k, value, origin, why);
+    l->key.field(c.contact) = *v;
   } else {
     const auto s = std::get<std::string Config::*>(k.field);
     if (k.choices) {
@@ -209,27 +199,36 @@ std::string format(const Config& c, const Key& k) {
   if (auto d = std::get_if<double Config::*>(&k.field)) os << number(c.**d);
   else if (auto i = std::get_if<std::int64_t Config::*>(&k.field)) os << c.**i;
   else if (auto b = std::get_if<bool Config::*>(&k.field)) os << (c.**b ? "true" : "false");
-  else if (auto l = std::get_if<LibraryField>(&k.field)) os << number(l->ref(const_cast<Config&>(c)));
+  else if (auto l = std::get_if<LibraryField>(&k.field)) os << number(l->key.field(const_cast<Config&>(c).contact));
   else os << c.*std::get<std::string Config::*>(k.field);
   return os.str();
 }
 
 }  // namespace
 
+// The text is parsed by the library (thmc/keys.hpp: "key = value", '#' comments), as every host's.
+namespace {
+void apply(Config& c, const thmc::Assignment& a) { set(c, find(a.key, a.origin), a.value, a.origin); }
+
+// The library's parse errors are configuration errors.
+template <class F>
+void parsed(F&& parse) {
+  try {
+    parse();
+  } catch (const thmc::invalid_argument& e) {
+    throw config_error(e.what());
+  }
+}
+}  // namespace
+
 void apply_assignment(Config& c, const std::string& assignment, const std::string& origin) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos) throw config_error(origin + ": expected key = value, got '" + assignment + "'");
-  const std::string key = trim(assignment.substr(0, eq));
-  set(c, find(key, origin), trim(assignment.substr(eq + 1)), origin);
+  thmc::Assignment a;
+  parsed([&] { a = thmc::parse_assignment(assignment, origin); });
+  apply(c, a);
 }
 
 void apply_text(Config& c, const std::string& text, const std::string& origin) {
-  std::istringstream in(text);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const std::string t = trim(line.substr(0, line.find('#')));
-    if (!t.empty()) apply_assignment(c, t, origin + ":" + std::to_string(n));
-  }
+  parsed([&] { thmc::for_each_assignment(text, origin, [&c](const thmc::Assignment& a) { apply(c, a); }); });
 }
 
 namespace {

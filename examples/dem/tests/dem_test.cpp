@@ -84,6 +84,13 @@ TEST(Config, BadValuesAreNamed) {
       {"hydrate.pore_pressure=10", "key 'hydrate.pore_pressure' = '10' Pa: must be >= 1000 Pa: below any hydrate's "
                                    "stability (2.2 MPa at 273 K); a pressure in MPa or bar? 10 MPa = 100 bar = 1e7 Pa"},
       {"hydrate.pore_pressure=3e9", "key 'hydrate.pore_pressure' = '3e9' Pa: must be <= 1e+09 Pa (1 GPa)"},
+      // the library's parameters: the library's checks (thmc/keys.hpp), its physical ranges included
+      {"particle.friction=-1", "key 'particle.friction' = '-1': must be >= 0"},
+      {"particle.youngs_modulus=7e14", "key 'particle.youngs_modulus' = '7e14' Pa: must be at most 1e+13 Pa in magnitude"},
+      {"particle.stiffness_ratio=1e-9", "key 'particle.stiffness_ratio' = '1e-9': must be at most 1e+06 in magnitude, "
+                                        "and 0 or at least 1e-06"},
+      {"bond.poisson_ratio=0.7 ", "key 'bond.poisson_ratio' = '0.7': must be in (-1, 0.5]"},
+      {"particle.friction=0.3 # comment", "key 'particle.friction' = '0.3 # comment': not a number"},
   };
   for (const auto& [assignment, message] : cases) {
     Config c;

@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 #include <vector>
+#include <thmc/keys.hpp>
 
 #include "atom.h"
 #include "comm.h"
@@ -38,26 +39,13 @@ const std::ptrdiff_t bond_status_offset = [] {
 
 thmc::Vec3<double> vec(const double *a) { return {a[0], a[1], a[2]}; }
 
-// pair_coeff keywords, in restart-file order: the library's parameter tables of the law's parts
-// (particle, bond), so names, units and ranges are the library's.
-struct Coeff {
-  std::string name;
-  std::function<double &(PairThmc::TypePair &)> field;
-};
+// pair_coeff keywords, in restart-file order: the library's keys of the law's parameters
+// (thmc/keys.hpp: particle.*, bond.*), so names, units and checks are the library's.
+using Coeff = thmc::ParameterKey<thmc::ContactParameters<double>>;
 
 const std::vector<Coeff> &coeffs_table() {
-  static const std::vector<Coeff> table = [] {
-    std::vector<Coeff> v;
-    for (const auto &e : thmc::parameter_table<thmc::ParticleParameters<double>>()) {
-      const auto m = e.member;
-      v.push_back({thmc::qualified_name(e), [m](PairThmc::TypePair &c) -> double & { return c.contact.particle.*m; }});
-    }
-    for (const auto &e : thmc::parameter_table<thmc::BondParameters<double>>()) {
-      const auto m = e.member;
-      v.push_back({thmc::qualified_name(e), [m](PairThmc::TypePair &c) -> double & { return c.contact.bond.*m; }});
-    }
-    return v;
-  }();
+  static const std::vector<Coeff> table =
+      thmc::parameter_keys<double>(static_cast<const thmc::ContactParameters<double> *>(nullptr));
   return table;
 }
 
@@ -627,21 +615,10 @@ void PairThmc::coeff(int narg, char **arg) {
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
   TypePair c{};  // library defaults (paper Table 3)
-  for (int iarg = 2; iarg < narg; iarg += 2) {
-    const std::vector<Coeff> &table = coeffs_table();
-    std::size_t k = 0;
-    while (k < table.size() && table[k].name != arg[iarg]) ++k;
-    if (k == table.size()) {
-      std::vector<std::string> names;
-      for (const Coeff &e : table) names.push_back(e.name);
-      const std::string best = thmc::closest_name(arg[iarg], names);
-      error->all(FLERR, std::string("pair_coeff thmc: unknown parameter ") + arg[iarg] +
-                            (best.empty() ? std::string(" (examples/lammps/README.md lists them)")
-                                          : " (did you mean " + best + "?)"));
-    }
-    table[k].field(c) = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-  }
+  // keyword value: read and checked by the library (thmc::set_parameter: the name, the number,
+  // the table's range and the physical range; an unknown name gets the closest known one)
   try {
+    for (int iarg = 2; iarg < narg; iarg += 2) thmc::set_parameter(c.contact, arg[iarg], arg[iarg + 1]);
     thmc::validate(c.contact);
   } catch (const std::exception &e) {
     error->all(FLERR, std::string("pair_coeff thmc: ") + e.what());
@@ -975,7 +952,7 @@ void PairThmc::write_restart(FILE *fp) {
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j])
-        for (const Coeff &k : coeffs_table()) fwrite(&k.field(pair_coeffs(i, j)), sizeof(double), 1, fp);
+        for (const Coeff &k : coeffs_table()) fwrite(&k.field(pair_coeffs(i, j).contact), sizeof(double), 1, fp);
     }
 }
 
@@ -993,8 +970,8 @@ void PairThmc::read_restart(FILE *fp) {
         if (me == 0) utils::sfread(FLERR, value.data(), sizeof(double), value.size(), fp, nullptr, error);
         MPI_Bcast(value.data(), static_cast<int>(value.size()), MPI_DOUBLE, 0, world);
         for (std::size_t k = 0; k < table.size(); ++k) {
-          table[k].field(pair_coeffs(i, j)) = value[k];
-          table[k].field(pair_coeffs(j, i)) = value[k];
+          table[k].field(pair_coeffs(i, j).contact) = value[k];
+          table[k].field(pair_coeffs(j, i).contact) = value[k];
         }
       }
     }

@@ -215,7 +215,20 @@ add_test(NAME ${_t}refuses_unqualified_coefficient
          COMMAND ${_lmp} -in ${_deck} -log none -var friction "friction 0.5" -var steps 10
                  -var out ${_runs}/refused_coefficient.txt -var csv ${_runs}/refused_coefficient.csv ${_lmp_args})
 set_tests_properties(${_t}refuses_unqualified_coefficient PROPERTIES ENVIRONMENT "${_mpi_env}"
-                     PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: unknown parameter friction .did you mean particle.friction..")
+                     PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: unknown parameter 'friction' .did you mean 'particle.friction'..")
+
+# 2h. A pair_coeff value is read and checked by the library (thmc::set_parameter): a value with a
+#     unit typed after it, and one beyond its unit's physical range (docs/physics.md 17), refused.
+add_test(NAME ${_t}refuses_coefficient_text
+         COMMAND ${_lmp} -in ${_deck} -log none -var friction "particle.youngs_modulus 700MPa" -var steps 10
+                 -var out ${_runs}/refused_text.txt -var csv ${_runs}/refused_text.csv ${_lmp_args})
+set_tests_properties(${_t}refuses_coefficient_text PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: invalid particle.youngs_modulus = '700MPa' Pa .not a finite number.")
+add_test(NAME ${_t}refuses_coefficient_beyond_physical_range
+         COMMAND ${_lmp} -in ${_deck} -log none -var friction "particle.youngs_modulus 7e14" -var steps 10
+                 -var out ${_runs}/refused_range.txt -var csv ${_runs}/refused_range.csv ${_lmp_args})
+set_tests_properties(${_t}refuses_coefficient_beyond_physical_range PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: invalid particle.youngs_modulus = 7e.14 Pa .must be at most 1e.13 Pa in magnitude")
 
 # 2e. A possible environment outside the data the correlations were fitted on (docs/physics.md
 #     17): answered, with one LAMMPS warning per cause (here the hydrate-ice branch of a saline pore

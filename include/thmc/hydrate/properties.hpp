@@ -38,6 +38,17 @@ struct HydrateOptions {
   Normalisation normalisation = default_normalisation;    ///< reading of eqs. 21/22
   SizeEffect<Real> size_effect{};                            ///< alpha_s: constant paper_alpha_s by default
   TensileSolver tensile_solver = TensileSolver::closed_form;  ///< how eq. 23 is solved
+
+  template <class V, class... S>
+  static void visit_fields(V& visit, S&... s) {
+    visit(FieldInfo{"normalisation", "", Mirror::keep, "reading of eqs. 21/22 (thmc::Normalisation)",
+                    int(enum_count<Normalisation>())},
+          s.normalisation...);
+    visit_nested(visit, "size_effect.", s.size_effect...);
+    visit(FieldInfo{"tensile_solver", "", Mirror::keep, "how eq. 23 is solved (thmc::TensileSolver)",
+                    int(enum_count<TensileSolver>())},
+          s.tensile_solver...);
+  }
 };
 
 /// Hydrate bond properties.
