@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Tables and plots of reference-DEM runs beside the paper (docs/physics.md section 9).
 
-    plot.py RUNS_DIR [--table-only] [--markdown]
+    plot.py RUNS_DIR [--table-only] [--markdown] [--summary]
 
 RUNS_DIR holds one folder per run (each with summary.json and timeseries.csv, as thmc_dem writes
 them). Prints the structural-yield tables (IC, CSR) and the CTC strengths, grouped by L
@@ -70,6 +70,46 @@ def print_table(title, header, rows, markdown):
         print("  ".join(h.rjust(w) for h, w in zip(header, widths)))
         for r in rows:
             print("  ".join(c.rjust(w) for c, w in zip(r, widths)))
+
+
+PAPER_CTC_SLOPE = (-0.3, -0.06)  # MPa per +1 wt%: peak, residual (docs/physics.md section 9)
+
+
+def summary(runs, markdown=False):
+    """One screen: every target of the paper beside this model's value for each reading of L."""
+    norms = [n for n in ("geometric", "published", "exact") if any(r.get("normalisation") == n for r in runs)]
+    pick = lambda test, norm, **kv: [r for r in runs if r["test"] == test and r.get("hydrate")  # noqa: E731
+                                     and r["normalisation"] == norm
+                                     and all(abs(r.get(k, -1) - v) < 1e-9 for k, v in kv.items())]
+    rows = []
+
+    def row(test, w, paper, values, unit="MPa"):
+        cells = [test, w, f"{paper:g} {unit}"]
+        for v in values:
+            cells += [fmt(v, 3 if unit != "MPa" else 2), off(v, paper) if v is not None else "-"]
+        rows.append(cells)
+
+    for w in (0, 3, 6, 10):
+        row("IC macro yield", f"{w}", PAPER_IC[w][0],
+            [next((yield_mpa(r, "yield_macro") for r in pick("ic", n, salinity_wt_percent=w)), None) for n in norms])
+    for eta in (0.3, 0.6, 0.9):
+        for w in (0, 3, 6, 10):
+            row(f"CSR {eta:g} macro yield", f"{w}", PAPER_CSR[(eta, w)][0],
+                [next((yield_mpa(r, "yield_macro") for r in pick("csr", n, salinity_wt_percent=w, stress_ratio=eta)),
+                      None) for n in norms])
+    for s3 in (1e6, 3e6, 5e6):
+        for k, key in enumerate(("peak_q_Pa", "residual_q_Pa")):
+            values = []
+            for n in norms:
+                group = pick("ctc", n, confining_stress_Pa=s3)
+                values.append(slope(group, key) if len(group) >= 2 else None)
+            row(f"CTC {s3 / 1e6:g} MPa {'peak' if k == 0 else 'residual'} q", "slope", PAPER_CTC_SLOPE[k], values,
+                "MPa/wt%")
+    header = ["test", "w wt%", "paper"]
+    for n in norms:
+        header += [f"{n}", "off"]
+    print_table("Summary: this model beside the paper (macro yield; CTC: change per +1 wt%, least squares)",
+                header, rows, markdown)
 
 
 def tables(runs, markdown=False):
@@ -311,6 +351,10 @@ def main(argv):
     if not runs:
         print(f"plot.py: no runs (*/summary.json) under {root}", file=sys.stderr)
         return 1
+    if "--summary" in argv:
+        summary(runs, markdown="--markdown" in argv)
+        return 0
+    summary(runs, markdown="--markdown" in argv)
     tables(runs, markdown="--markdown" in argv)
     if "--table-only" not in argv:
         try:

@@ -12,7 +12,7 @@
 //   compute ID group thmc/stress/atom      (per-atom bond and grain virial: compute_thmc_stress_atom.h)
 //   compute ID group thmc/energy/atom      (per-atom stored and dissipated energy: compute_thmc_energy_atom.h)
 //
-// See examples/lammps/README.md for every keyword, the outputs and the restrictions.
+// See examples/lammps/doc/pair_thmc.md for every keyword, the outputs and the restrictions.
 #pragma once
 
 #include <cstdint>

@@ -1,0 +1,60 @@
+// What the sources of pair thmc share (internal to the adapter: pair_thmc*.cpp).
+#ifndef LMP_PAIR_THMC_INTERNAL_H
+#define LMP_PAIR_THMC_INTERNAL_H
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <thmc/keys.hpp>
+
+#include "fix_neigh_history_thmc.h"
+#include "pair_thmc.h"
+
+namespace LAMMPS_NS {
+namespace pair_thmc_detail {
+
+// Where bond_status lies in a State (gather_contact reads it alone for idle pairs).
+inline const std::ptrdiff_t bond_status_offset = [] {
+  const PairThmc::State s{};
+  return reinterpret_cast<const char *>(&s.bond_status) - reinterpret_cast<const char *>(&s);
+}();
+
+inline thmc::Vec3<double> vec(const double *a) { return {a[0], a[1], a[2]}; }
+
+// pair_coeff keywords, in restart-file order: the library's keys of the law's parameters
+// (thmc/keys.hpp: particle.*, bond.*), so names, units and checks are the library's.
+using Coeff = thmc::ParameterKey<thmc::ContactParameters<double>>;
+
+inline const std::vector<Coeff> &coeffs_table() {
+  static const std::vector<Coeff> table =
+      thmc::parameter_keys<double>(static_cast<const thmc::ContactParameters<double> *>(nullptr));
+  return table;
+}
+
+inline Fix *fix_neigh_history_thmc_creator(LAMMPS *lmp, int narg, char **arg) {
+  return new FixNeighHistoryThmc(lmp, narg, arg);
+}
+
+inline const char *const custom_names[3] = {"thmc_temperature", "thmc_pore_pressure", "thmc_salinity"};
+
+// pair_style thmc normalisation: the keyword's values are the library's names (thmc::EnumTable);
+// the restart settings store the index in that table (0 published, 1 exact, 2 geometric), fixed by
+// the file format.
+using Normalisations = thmc::EnumTable<thmc::Normalisation>;
+static_assert(Normalisations::values.size() == 3 && Normalisations::values[0].value == thmc::Normalisation::published &&
+                  Normalisations::values[1].value == thmc::Normalisation::exact &&
+                  Normalisations::values[2].value == thmc::Normalisation::geometric,
+              "pair thmc: the restart settings' normalisation index is fixed by the file format");
+
+inline int normalisation_index(thmc::Normalisation n) {
+  int k = 0;
+  while (k < 2 && Normalisations::values[k].value != n) ++k;
+  return k;
+}
+
+
+}  // namespace pair_thmc_detail
+}  // namespace LAMMPS_NS
+
+#endif
