@@ -80,17 +80,21 @@ struct HydrateBond {
                    detail::BondModulus<L, EnvironmentUpdates> {
     template <class V, class... S>
     static void visit_fields(V& visit, S&... s) {
-      const auto constant = [&](const char* name, const char* unit, const char* meaning, auto&... v) {
+      const auto kept = [&](const char* name, const char* unit, const char* meaning, auto&... v) {
         visit(FieldInfo{name, unit, Mirror::keep, meaning}, v...);
       };
-      constant("bond.normal_stiffness", "N/m", "K_nb", s.bond.normal_stiffness...);
-      constant("bond.rolling_stiffness", "N m/rad", "K_rb", s.bond.rolling_stiffness...);
-      constant("bond.tensile_resistance", "N", "R_nt = sigma_t A_b", s.bond.tensile_resistance...);
-      constant("bond.compressive_resistance", "N", "R_nc = sigma_c A_b", s.bond.compressive_resistance...);
-      constant("bond.bond_radius", "m", "R_b", s.bond.bond_radius...);
-      constant("bond_normal_force", "N", "F_n,b, compression > 0", s.bond_normal_force...);
+      // the bond's constants (FieldInfo::per_bond): a step reads them and never writes them
+      const auto of_bond = [&](const char* name, const char* unit, const char* meaning, auto&... v) {
+        visit(FieldInfo{name, unit, Mirror::keep, meaning, 0, false, true}, v...);
+      };
+      of_bond("bond.normal_stiffness", "N/m", "K_nb", s.bond.normal_stiffness...);
+      of_bond("bond.rolling_stiffness", "N m/rad", "K_rb", s.bond.rolling_stiffness...);
+      of_bond("bond.tensile_resistance", "N", "R_nt = sigma_t A_b", s.bond.tensile_resistance...);
+      of_bond("bond.compressive_resistance", "N", "R_nc = sigma_c A_b", s.bond.compressive_resistance...);
+      of_bond("bond.bond_radius", "m", "R_b", s.bond.bond_radius...);
+      kept("bond_normal_force", "N", "F_n,b, compression > 0", s.bond_normal_force...);
       visit(FieldInfo{"bond_shear_force", "N", Mirror::negate, "F_s,b on i"}, s.bond_shear_force...);
-      constant("breakage_step", "", "step at which the bond broke (-1 while intact, 0 if never bonded)",
+      kept("breakage_step", "", "step at which the bond broke (-1 while intact, 0 if never bonded)",
                s.breakage_step...);
       visit(FieldInfo{"bond_status", "", Mirror::keep, "0 none, 1 intact, 2 broken", int(enum_count<BondStatus>())},
             s.bond_status...);
@@ -104,10 +108,9 @@ struct HydrateBond {
         visit(FieldInfo{"bond_rolling_moment", "N m", Mirror::negate, "bond rolling moment on i"},
               s.bond_rolling_moment...);
       if constexpr (Twisting)
-        constant("bond_twisting_moment", "N m", "bond twisting moment about the normal", s.bond_twisting_moment...);
+        kept("bond_twisting_moment", "N m", "bond twisting moment about the normal", s.bond_twisting_moment...);
       if constexpr (EnvironmentUpdates)
-        constant("bond_youngs_modulus", "Pa", "current E_b (scales the stiffness on updates)",
-                 s.bond_youngs_modulus...);
+        of_bond("bond_youngs_modulus", "Pa", "current E_b (scales the stiffness on updates)", s.bond_youngs_modulus...);
     }
   };
   using State = StateOf<Real>;
