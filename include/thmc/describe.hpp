@@ -39,6 +39,9 @@ struct FieldInfo {
   const char* meaning;
   int codes = 0;     ///< an enum field: the number of valid codes 0 .. codes - 1
   bool direction = false;  ///< a unit vector, or zero where there is none yet (the contact normal)
+  /// A constant of the bond: set when it forms (and by update_environment), never by a step. The
+  /// rest of a state is its history, which every step may change.
+  bool per_bond = false;
 };
 
 // ---- physical ranges ----

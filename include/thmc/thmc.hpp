@@ -12,6 +12,7 @@
 #include "thmc/contact/hertz_mindlin.hpp"
 #include "thmc/describe.hpp"
 #include "thmc/keys.hpp"
+#include "thmc/state_text.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/bond.hpp"
 #include "thmc/compositions.hpp"

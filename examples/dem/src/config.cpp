@@ -109,6 +109,8 @@ std::vector<Key> make_keys() {
       {"output.vtk_interval", &Config::vtk_interval, "steps", 0, 9e18, false, nullptr, "steps between VTK frames (0: none)"},
       {"output.energy", &Config::energy, "", 0, 0, false, nullptr,
        "the energy budget in the time series (false: not computed, about 9 % faster)"},
+      {"output.contacts", &Config::contacts, "", 0, 0, false, nullptr,
+       "contacts.txt beside each checkpoint: every contact's state as text (thmc/state_text.hpp)"},
       {"output.progress_interval", &Config::progress_interval, "s", 0, inf, false, nullptr, "seconds between progress lines (0: none)"},
   };
   // Library parameters (particle.*, bond.*: the library's names) after the sample keys and after the

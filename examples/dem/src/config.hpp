@@ -91,6 +91,7 @@ struct Config {
   std::int64_t checkpoint_interval = 0;    ///< steps between checkpoints (0: none)
   std::int64_t vtk_interval = 0;           ///< steps between VTK frames, also first and last (0: none)
   bool energy = true;                      ///< the energy budget in the time series (false: not computed)
+  bool contacts = false;                   ///< contacts.txt (every contact's state as text) beside each checkpoint
   double progress_interval = 5.0;          ///< seconds between progress lines on stderr (0: none)
 };
 

@@ -193,6 +193,11 @@ class Simulation {
   explicit Simulation(const Config& config);
   /// Resumes from a checkpoint file; `overrides` may change only output.* keys and numerics.max_steps.
   static Simulation resume(const std::string& checkpoint, const std::vector<std::string>& overrides);
+  /// Every contact's state as text (thmc::write_states: particle indices, the library's columns).
+  std::string contacts_text() const;
+  /// Replaces every contact's state by the text's (thmc::read_states): the file must hold exactly
+  /// the listed contacts (a pair may be given either way round). Throws config_error naming the line.
+  void load_contacts(const std::string& text, const std::string& source);
 
   /// Runs to the end of the test with all outputs (progress, rows, checkpoints, VTK, summary).
   void run();

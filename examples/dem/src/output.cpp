@@ -165,6 +165,7 @@ void Simulation::write_checkpoint() {
   const std::string file = cfg_.out + "/checkpoint.bin";
   try {
     write_atomically(file, checkpoint());
+    if (cfg_.contacts) write_atomically(cfg_.out + "/contacts.txt", contacts_text());
     checkpoint_step_ = step_;
     write_atomically(cfg_.out + "/timeseries.csv.partial", csv(rows_));
   } catch (const io_error& e) {

@@ -6,7 +6,11 @@
 #include <cstring>
 #include <iostream>
 #include <limits>
+#include <map>
+#include <sstream>
 #include <type_traits>
+
+#include <thmc/state_text.hpp>
 
 #include "dem.hpp"
 #include "size_effect.hpp"
@@ -286,6 +290,45 @@ Simulation Simulation::resume(const std::string& file, const std::vector<std::st
     apply_assignment(s.cfg_, o, "command line");
   }
   return s;
+}
+
+std::string Simulation::contacts_text() const {
+  std::vector<thmc::ContactRecord<State>> records;
+  records.reserve(contacts_.size());
+  for (const Contact& c : contacts_) records.push_back({c.i, c.j, c.state});
+  std::ostringstream out;
+  thmc::write_states(out, records, Composition::name);
+  return out.str();
+}
+
+void Simulation::load_contacts(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::vector<thmc::ContactRecord<State>> records;
+  try {
+    records = thmc::read_states<State>(in, source, Composition::name);
+  } catch (const thmc::invalid_argument& e) {
+    throw config_error(e.what());
+  }
+  std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> at;  // (i, j), i < j -> contact
+  for (std::size_t c = 0; c < contacts_.size(); ++c) at[{contacts_[c].i, contacts_[c].j}] = c;
+  std::vector<bool> given(contacts_.size(), false);
+  for (const auto& r : records) {
+    const bool swapped = r.id_i > r.id_j;  // the state seen from the other particle
+    const auto key = swapped ? std::make_pair(r.id_j, r.id_i) : std::make_pair(r.id_i, r.id_j);
+    const auto found = at.find(key);
+    if (found == at.end())
+      throw config_error(source + ": particles " + std::to_string(r.id_i) + " and " + std::to_string(r.id_j) +
+                         " are not a listed contact of this run");
+    if (given[found->second])
+      throw config_error(source + ": the contact of particles " + std::to_string(key.first) + " and " +
+                         std::to_string(key.second) + " is given twice");
+    given[found->second] = true;
+    contacts_[found->second].state = swapped ? thmc::mirrored(r.state) : r.state;
+  }
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    if (!given[c])
+      throw config_error(source + ": no state for the listed contact of particles " + std::to_string(contacts_[c].i) +
+                         " and " + std::to_string(contacts_[c].j));
 }
 
 void Simulation::load_sample(std::string file) {  // a copy: restore() replaces cfg_

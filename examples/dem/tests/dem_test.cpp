@@ -691,6 +691,89 @@ TEST_F(Sample, RestartIsBitIdentical) {
   std::filesystem::remove_all(dir);
 }
 
+TEST_F(Sample, ContactStatesAsTextResumeBitIdentically) {
+  THMC_DEM_PHYSICS_ONLY();
+  // output.contacts writes every contact's state as text beside each checkpoint (the library's
+  // portable format, thmc/state_text.hpp); a run resumed with those states in place of the
+  // checkpoint's (--contacts) ends exactly where the plain resume ends, broken bonds included.
+  Config c = base();
+  c.salinity = 10;
+  c.final_stress = 4e6;
+  const std::string dir = temp_dir("contacts_text");
+  c.out = dir + "/first";
+  c.checkpoint_interval = 3000;
+  c.contacts = true;
+  const std::int64_t start = Simulation(c).step_index();
+  c.max_steps = start + 9000;
+  Simulation first(c);
+  first.run();
+  ASSERT_EQ(first.stage(), dem::Stage::load);
+  const std::string text = dem::read_file(dir + "/first/contacts.txt");
+  ASSERT_EQ(text.rfind("# thmc contact states\nformat 1\n", 0), 0u);
+  Simulation plain = Simulation::resume(dir + "/first/checkpoint.bin", {"output.dir=" + dir + "/plain"});
+  Simulation from_text = Simulation::resume(dir + "/first/checkpoint.bin", {"output.dir=" + dir + "/text"});
+  from_text.load_contacts(text, "contacts.txt");
+  std::size_t broken = 0;
+  const std::size_t listed = from_text.contacts().size();
+  for (const dem::Contact& k : from_text.contacts()) broken += k.state.bond_status == thmc::BondStatus::broken;
+  EXPECT_GT(broken, 0u) << "no broken bond in the file: the test would not carry one";
+  // The text's states are the ones used: with one bond's normal force changed in the text, the
+  // run moves differently.
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < text.size(); at = text.find('\n', at) + 1) lines.push_back(text.substr(at, text.find('\n', at) - at));
+  const auto words = [](const std::string& l) {
+    std::vector<std::string> w;
+    std::istringstream in(l);
+    for (std::string x; in >> x;) w.push_back(x);
+    return w;
+  };
+  const std::vector<std::string> columns = words(lines[5]);
+  const std::size_t status = std::size_t(std::find(columns.begin(), columns.end(), "bond_status") - columns.begin()) - 1;
+  const std::size_t force = std::size_t(std::find(columns.begin(), columns.end(), "bond_normal_force:N") - columns.begin()) - 1;
+  ASSERT_LT(status, columns.size());
+  ASSERT_LT(force, columns.size());
+  std::string altered;
+  bool done = false;
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    std::vector<std::string> w = words(lines[n]);
+    if (n > 5 && !done && w.size() + 1 == columns.size() && w[status] == "1") {
+      w[force] = "0.001";  // N
+      done = true;
+      std::string l;
+      for (const auto& x : w) l += (l.empty() ? "" : " ") + x;
+      altered += l + "\n";
+    } else {
+      altered += lines[n] + "\n";
+    }
+  }
+  ASSERT_TRUE(done);
+  Simulation from_altered = Simulation::resume(dir + "/first/checkpoint.bin", {"output.dir=" + dir + "/altered"});
+  from_altered.load_contacts(altered, "altered.txt");
+  plain.advance(4000);
+  from_text.advance(4000);
+  from_altered.advance(4000);
+  expect_same(plain, from_text);
+  EXPECT_NE(0, std::memcmp(plain.positions().data(), from_altered.positions().data(), plain.size() * sizeof(Vec)));
+  // A file that does not hold this run's contacts is refused, naming what is wrong.
+  std::string without_last = text.substr(0, text.rfind('\n', text.size() - 2) + 1);
+  without_last.replace(without_last.find("contacts "), without_last.find('\n', without_last.find("contacts ")) -
+                                                            without_last.find("contacts "),
+                       "contacts " + std::to_string(listed - 1));
+  for (const auto& [bad, message] : std::vector<std::pair<std::string, std::string>>{
+           {without_last, "no state for the listed contact of particles"},
+           {text.substr(0, text.size() - 2) + "x\n", "does not read as its type"},
+           {"# thmc contact states\nformat 9\n", "contacts.txt:2: format 9"}}) {
+    Simulation s = Simulation::resume(dir + "/first/checkpoint.bin", {"output.dir=" + dir + "/bad"});
+    try {
+      s.load_contacts(bad, "contacts.txt");
+      ADD_FAILURE() << "no error for: " << message;
+    } catch (const dem::config_error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST_F(Sample, SummaryHasOnlyTheKeysOfItsTest) {
   // A triaxial compression, run to its end through the files: its shear strength and confining
   // stress, no yield of a compression, no stress ratio; --analyse of a summary that carries keys of
