@@ -96,6 +96,7 @@ void PairThmc::transfer_history(double *source, double *target) {
 
 void PairThmc::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
+  if (!pending_states.empty()) apply_pending_states();  // thmc/states read: before the first evaluation
   // The setup evaluation at the start of a run is not a time step: forces from the stored state
   // (dt = 0), nothing committed, so split runs and restarts continue like one run.
   const bool commit = update->setupflag == 0;

@@ -16,7 +16,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 #include <type_traits>
 #include <vector>
 
@@ -137,6 +139,15 @@ class PairThmc : public Pair {
   /// The file read_restart took this pair's settings from (empty otherwise), for messages.
   std::string restart_file;
 
+  // ---- portable contact states (command thmc/states; thmc/state_text.hpp) ----------------------
+  /// Collective: every listed pair's state (those with history) as text, ids = atom tags, each
+  /// pair once and seen from its lower tag, sorted; written by rank 0.
+  void write_states(const std::string &file);
+  /// Collective: reads such a file (rank 0 reads, every rank parses); the next force evaluation (a
+  /// run's setup) puts each state into its pair's history, and stops LAMMPS if any of the file's
+  /// contacts is not a listed pair.
+  void read_states(const std::string &file);
+
   struct TypePair {
     thmc::ContactParameters<double> contact{};  ///< particle and bond parts (contact.bond: formation, nu_b)
   };
@@ -190,6 +201,10 @@ class PairThmc : public Pair {
   void report_caveats();
   void update_bonds();
   int find_history(int i, int j, State &state);
+  /// States read by read_states, by (lower tag, higher tag), for the next force evaluation.
+  std::map<std::pair<tagint, tagint>, State> pending_states;
+  std::string pending_states_file;
+  void apply_pending_states();
 
   // ---- compute(): each listed pair is gathered, stepped by the library, then scattered -----------
   /// What one force evaluation adds up over its contacts.

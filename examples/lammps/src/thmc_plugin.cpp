@@ -5,6 +5,7 @@
 #include "fix_thmc_form.h"
 #include "lammpsplugin.h"
 #include "pair_thmc.h"
+#include "thmc_states.h"
 #include "version.h"
 
 using namespace LAMMPS_NS;
@@ -18,6 +19,7 @@ Compute *compute_thmc_stress_atom_creator(LAMMPS *lmp, int narg, char **arg) {
 Compute *compute_thmc_energy_atom_creator(LAMMPS *lmp, int narg, char **arg) {
   return new ComputeThmcEnergyAtom(lmp, narg, arg);
 }
+Command *thmc_states_creator(LAMMPS *lmp) { return new ThmcStates(lmp); }
 }  // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
@@ -48,5 +50,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   plugin.name = "thmc/energy/atom";
   plugin.info = "per-atom stored and dissipated energy of pair thmc (energy yes)";
   plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(&compute_thmc_energy_atom_creator);
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "thmc/states";
+  plugin.info = "writes and reads pair thmc's contact states as portable text";
+  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&thmc_states_creator);
   (*register_plugin)(&plugin, lmp);
 }

@@ -8,6 +8,8 @@
 #include "lammps.h"
 #include "modify.h"
 #include "pair_thmc.h"
+#include "input.h"
+#include "thmc_states.h"
 
 using namespace LAMMPS_NS;
 
@@ -20,6 +22,7 @@ Compute *compute_thmc_stress_atom_creator(LAMMPS *lmp, int narg, char **arg) {
 Compute *compute_thmc_energy_atom_creator(LAMMPS *lmp, int narg, char **arg) {
   return new ComputeThmcEnergyAtom(lmp, narg, arg);
 }
+Command *thmc_states_creator(LAMMPS *lmp) { return new ThmcStates(lmp); }
 }  // namespace
 
 void thmc_register(LAMMPS *lmp) {
@@ -27,4 +30,5 @@ void thmc_register(LAMMPS *lmp) {
   (*lmp->modify->fix_map)["thmc/form"] = &fix_thmc_form_creator;
   (*lmp->modify->compute_map)["thmc/stress/atom"] = &compute_thmc_stress_atom_creator;
   (*lmp->modify->compute_map)["thmc/energy/atom"] = &compute_thmc_energy_atom_creator;
+  (*lmp->input->command_map)["thmc/states"] = &thmc_states_creator;
 }

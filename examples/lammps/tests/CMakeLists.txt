@@ -48,8 +48,12 @@ add_test(NAME ${_t}normalisation_default_geometric
          COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairNormalisation.DefaultIsGeometric)
 add_test(NAME ${_t}size_effect
          COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairSizeEffect.*)
+# Portable contact states (thmc/states): written as text mid-run, read into a fresh LAMMPS, the same
+# forces at every step after; the library reading the file gives the pair's next step.
+add_test(NAME ${_t}states_text_continue
+         COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsBondedPairStates.*)
 set_tests_properties(${_t}normalisation_exact ${_t}normalisation_default_geometric ${_t}size_effect
-                     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+                     ${_t}states_text_continue PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 target_compile_options(thmc_lammps_bonded_pair_test PRIVATE ${_thmc_lammps_warnings})
 
 add_executable(thmc_lammps_compare_tables compare_tables.cpp)
@@ -216,6 +220,25 @@ add_test(NAME ${_t}refuses_unqualified_coefficient
                  -var out ${_runs}/refused_coefficient.txt -var csv ${_runs}/refused_coefficient.csv ${_lmp_args})
 set_tests_properties(${_t}refuses_unqualified_coefficient PROPERTIES ENVIRONMENT "${_mpi_env}"
                      PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: unknown parameter 'friction' .did you mean 'particle.friction'..")
+
+# 2i. thmc/states refuses a file it cannot use, naming why: a contact whose atoms are no longer a
+#     listed pair, states of another composition (the file's header names it), a missing file.
+set(_states_deck ${CMAKE_CURRENT_SOURCE_DIR}/in.states.lmp)
+file(WRITE ${_runs}/states_full.txt "# thmc contact states\nformat 1\nthmc 0.1.0\ncomposition full\ncontacts 0\ncolumns id_i id_j\n")
+add_test(NAME ${_t}states_refuses_unlisted_contact
+         COMMAND ${_lmp} -in ${_states_deck} -log none -var write ${_runs}/states_moved.txt -var move 0.003 ${_lmp_args})
+set_tests_properties(${_t}states_refuses_unlisted_contact PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: thmc/states read: 1 of the 1 contacts of '[^']*states_moved.txt' are not listed pairs of this run")
+add_test(NAME ${_t}states_refuses_other_composition
+         COMMAND ${_lmp} -in ${_states_deck} -log none -var write ${_runs}/states_written.txt
+                 -var read ${_runs}/states_full.txt ${_lmp_args})
+set_tests_properties(${_t}states_refuses_other_composition PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: thmc/states read: thmc: contact states [^ ]*states_full.txt:4: states of the composition 'full'; this law is 'all'")
+add_test(NAME ${_t}states_refuses_missing_file
+         COMMAND ${_lmp} -in ${_states_deck} -log none -var write ${_runs}/states_written2.txt
+                 -var read ${_runs}/no_such_states.txt ${_lmp_args})
+set_tests_properties(${_t}states_refuses_missing_file PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: thmc/states read: cannot read '[^']*no_such_states.txt': No such file or directory")
 
 # 2h. A pair_coeff value is read and checked by the library (thmc::set_parameter): a value with a
 #     unit typed after it, and one beyond its unit's physical range (docs/physics.md 17), refused.

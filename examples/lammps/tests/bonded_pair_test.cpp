@@ -31,6 +31,10 @@
 #include "force.h"
 #include "neigh_list.h"
 #include "input.h"
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <thmc/state_text.hpp>
 #include "lammps.h"
 #include "modify.h"
 #include "pair_thmc.h"
@@ -238,12 +242,9 @@ LibraryRun run_library(int update_every, const thmc::HydrateOptions<double> &opt
   return out;
 }
 
-// Runs the pair in LAMMPS (pair_style arguments `style`), then drives the library alone with the
-// same kinematics and the reading `reading` and checks every step; update_every > 0: the bond
-// follows the environment. The library with the reading `other` must differ from the pair.
-void run_and_compare(const std::string &style, int update_every, const thmc::HydrateOptions<double> &reading,
-                     const thmc::HydrateOptions<double> &other) {
-  recorded.clear();
+// A LAMMPS with the two atoms at their kinematics of time t and pair_style thmc `style` (no
+// bonds yet, no fixes that move them).
+LAMMPS *bonded_pair_lammps(const std::string &style, double t = 0.0) {
   const char *args[] = {"thmc_bonded_pair", "-log", "none", "-screen", "none", "-nocite"};
   auto *lmp = new LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
 #ifdef THMC_TEST_PLUGIN
@@ -252,7 +253,7 @@ void run_and_compare(const std::string &style, int update_every, const thmc::Hyd
   thmc_register(lmp);
 #endif
   (*lmp->modify->fix_map)["prescribe"] = &prescribe_creator;
-  const Kinematics k0 = motion(0.0);
+  const Kinematics k0 = motion(t);
   for (const std::string line :
        {"units si", "atom_style sphere", "boundary p p p", "newton on", "comm_modify vel yes",
         "atom_modify map array", "region box block 0 0.0078125 0 0.0078125 0 0.0078125", "create_box 1 box",
@@ -265,7 +266,17 @@ void run_and_compare(const std::string &style, int update_every, const thmc::Hyd
   for (const std::string line : {"pair_coeff * *", "timestep 1.0e-6"}) lmp->input->one(line);
   set_atom(lmp, 1, k0.x1, k0.v1, k0.w1);
   set_atom(lmp, 2, k0.x2, k0.v2, k0.w2);
-  if (per_atom_environment) set_environment(lmp, 0.0);
+  if (per_atom_environment) set_environment(lmp, t);
+  return lmp;
+}
+
+// Runs the pair in LAMMPS (pair_style arguments `style`), then drives the library alone with the
+// same kinematics and the reading `reading` and checks every step; update_every > 0: the bond
+// follows the environment. The library with the reading `other` must differ from the pair.
+void run_and_compare(const std::string &style, int update_every, const thmc::HydrateOptions<double> &reading,
+                     const thmc::HydrateOptions<double> &other) {
+  recorded.clear();
+  LAMMPS *lmp = bonded_pair_lammps(style);
   lmp->input->one("fix form all thmc/form");
   lmp->input->one("fix move all prescribe");
   if (energy_compute) lmp->input->one("compute energy all thmc/energy/atom");
@@ -422,6 +433,56 @@ TEST(LammpsBondedPairSizeEffect, WeibullEqualsTheLibrary) {
 }
 
 }  // namespace
+
+// thmc/states (thmc/state_text.hpp): the pair's states written as text after `split` steps and
+// read into a fresh LAMMPS (no bond formation, the atoms where they were) continue the run with the
+// same forces and torques at every step; the file read by the library gives the pair's next step.
+TEST(LammpsBondedPairStates, TextStatesContinueTheRun) {
+  constexpr int split = 300;
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("thmc_states_" + std::to_string(::getpid()) + ".txt")).string();
+  recorded.clear();
+  LAMMPS *a = bonded_pair_lammps("");
+  a->input->one("fix form all thmc/form");
+  a->input->one("fix move all prescribe");
+  a->input->one("run " + std::to_string(split));
+  a->input->one("thmc/states write " + file);
+  recorded.clear();
+  a->input->one("run " + std::to_string(steps - split));
+  delete a;
+  const std::vector<Sample> whole = recorded;
+
+  std::ifstream in(file);
+  const auto records = thmc::read_states<Model::State>(in, file, "all");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].id_i, 1);
+  EXPECT_EQ(records[0].id_j, 2);
+  ASSERT_TRUE(Model::bonded(records[0].state)) << "the bond broke before the split: move it";
+
+  recorded.clear();
+  LAMMPS *b = bonded_pair_lammps("", split * dt);
+  b->input->one("reset_timestep " + std::to_string(split));
+  b->input->one("fix move all prescribe");
+  b->input->one("thmc/states read " + file);
+  b->input->one("run " + std::to_string(steps - split));
+  delete b;
+  ASSERT_EQ(recorded.size(), whole.size());
+  for (std::size_t n = 0; n < whole.size(); ++n) {
+    ASSERT_EQ(recorded[n].step, whole[n].step);
+    EXPECT_EQ(recorded[n].f1, whole[n].f1) << "step " << whole[n].step;
+    EXPECT_EQ(recorded[n].f2, whole[n].f2) << "step " << whole[n].step;
+    EXPECT_EQ(recorded[n].t1, whole[n].t1) << "step " << whole[n].step;
+    EXPECT_EQ(recorded[n].t2, whole[n].t2) << "step " << whole[n].step;
+  }
+  // The library as the other host: the file's state, stepped with the next step's kinematics.
+  const Kinematics k = motion((split + 1) * dt);
+  const thmc::PairKinematics<double> kin{k.x1, k.x2, k.v1, k.v2, k.w1, k.w2, r1, r2};
+  const auto r = Model::step(thmc::ContactParameters<double>{}, records[0].state, kin, dt, split + 1);
+  EXPECT_LE(relative_error(whole[0].f1, r.forces.force_i), 1e-12);
+  EXPECT_LE(relative_error(whole[0].t1, r.forces.torque_i), 1e-12);
+  EXPECT_LE(relative_error(whole[0].t2, r.forces.torque_j), 1e-12);
+  std::remove(file.c_str());
+}
 
 int main(int argc, char **argv) {
   MPI_Init(&argc, &argv);
