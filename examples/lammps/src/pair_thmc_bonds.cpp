@@ -98,36 +98,31 @@ long long PairThmc::form_bonds(int groupbit) {
   const thmc::HydrateProperties<double> global_hydrate =
       environment_per_atom || weibull ? thmc::HydrateProperties<double>{} : hydrate(global);
   double formed = 0.0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit)) continue;
-      double *slot = &fix_history->firstvalue[i][state_doubles * jj];
-      State s;
-      std::memcpy(&s, slot, sizeof(State));
-      if (s.bond_status != thmc::BondStatus::none) continue;  // intact stays, broken does not re-form
-      const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
-      const TypePair &c = pair_coeffs(type[i], type[j]);
-      try {
-        if (!thmc::forms_bond(radius[i], radius[j], gap, c.contact.bond.radius_multiplier, c.contact.bond.critical_slenderness))
-          continue;
-        const thmc::HydrateProperties<double> h =
-            environment_per_atom || weibull
-                ? hydrate(pair_environment(i, j, global),
-                          weibull ? thmc::size_effect_volume(radius[i], radius[j], gap, c.contact.bond.radius_multiplier)
-                                  : 0.0)
-                : global_hydrate;
-        if (!thmc::form_bond<Model>(s, radius[i], radius[j], gap, c.contact.bond, h)) continue;
-      } catch (const std::exception &e) {
-        error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
-      }
-      std::memcpy(slot, &s, sizeof(State));
-      fix_history->firstflag[i][jj] = 1;
-      formed += 1.0;
+  for_each_listed_pair(list, [&](int i, int j, int jj) {
+    if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
+    double *slot = &fix_history->firstvalue[i][state_doubles * jj];
+    State s;
+    std::memcpy(&s, slot, sizeof(State));
+    if (s.bond_status != thmc::BondStatus::none) return;  // intact stays, broken does not re-form
+    const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
+    const TypePair &c = pair_coeffs(type[i], type[j]);
+    try {
+      if (!thmc::forms_bond(radius[i], radius[j], gap, c.contact.bond.radius_multiplier, c.contact.bond.critical_slenderness))
+        return;
+      const thmc::HydrateProperties<double> h =
+          environment_per_atom || weibull
+              ? hydrate(pair_environment(i, j, global),
+                        weibull ? thmc::size_effect_volume(radius[i], radius[j], gap, c.contact.bond.radius_multiplier)
+                                : 0.0)
+              : global_hydrate;
+      if (!thmc::form_bond<Model>(s, radius[i], radius[j], gap, c.contact.bond, h)) return;
+    } catch (const std::exception &e) {
+      error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
     }
-  }
+    std::memcpy(slot, &s, sizeof(State));
+    fix_history->firstflag[i][jj] = 1;
+    formed += 1.0;
+  });
   double total = 0.0;
   MPI_Allreduce(&formed, &total, 1, MPI_DOUBLE, MPI_SUM, world);
   report_caveats();
@@ -142,17 +137,12 @@ std::vector<thmc::ParticlePair<double>> PairThmc::formation_candidates(int group
   double *radius = atom->radius;
   int *type = atom->type, *mask = atom->mask;
   std::vector<thmc::ParticlePair<double>> pairs;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit)) continue;
-      const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
-      const double m_cri = pair_coeffs(type[i], type[j]).contact.bond.critical_slenderness;
-      if (thmc::forms_bond(radius[i], radius[j], gap, 1.0, m_cri)) pairs.push_back({radius[i], radius[j], gap});
-    }
-  }
+  for_each_listed_pair(list, [&](int i, int j, int) {
+    if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
+    const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
+    const double m_cri = pair_coeffs(type[i], type[j]).contact.bond.critical_slenderness;
+    if (thmc::forms_bond(radius[i], radius[j], gap, 1.0, m_cri)) pairs.push_back({radius[i], radius[j], gap});
+  });
   return pairs;
 }
 

@@ -9,6 +9,8 @@
 #include <thmc/keys.hpp>
 
 #include "fix_neigh_history_thmc.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "pair_thmc.h"
 
 namespace LAMMPS_NS {
@@ -53,6 +55,17 @@ inline int normalisation_index(thmc::Normalisation n) {
   return k;
 }
 
+
+/// Every pair (i, j) of this rank's neighbor list, in the list's order: f(i, j, jj), jj the index
+/// of j among i's neighbors (the pair's history is fix neigh/history's firstvalue[i][state_doubles
+/// * jj], its flag firstflag[i][jj]).
+template <class F>
+void for_each_listed_pair(const NeighList *list, F &&f) {
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) f(i, list->firstneigh[i][jj] & NEIGHMASK, jj);
+  }
+}
 
 }  // namespace pair_thmc_detail
 }  // namespace LAMMPS_NS

@@ -19,6 +19,7 @@
 #include "thmc_lammps_compat.h"
 
 using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::pair_thmc_detail;
 
 namespace {
 using Record = thmc::ContactRecord<PairThmc::State>;
@@ -27,15 +28,12 @@ static_assert(std::is_trivially_copyable_v<Record>, "records travel between rank
 // The pair's composition in the library's list: the name its state files carry.
 const char *const composition = thmc::compositions::All::name;
 
-// Every listed pair of this rank with history (its flag set): f(i, j, slot, touch).
+// Every listed pair of this rank: f(i, j, its history slot, its flag).
 template <class F>
-void for_each_listed(NeighList *list, FixNeighHistoryThmc *history, F &&f) {
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    for (int jj = 0; jj < list->numneigh[i]; jj++)
-      f(i, list->firstneigh[i][jj] & NEIGHMASK, &history->firstvalue[i][PairThmc::state_doubles * jj],
-        &history->firstflag[i][jj]);
-  }
+void for_each_listed(const NeighList *list, FixNeighHistoryThmc *history, F &&f) {
+  for_each_listed_pair(list, [&](int i, int j, int jj) {
+    f(i, j, &history->firstvalue[i][PairThmc::state_doubles * jj], &history->firstflag[i][jj]);
+  });
 }
 }  // namespace
 

@@ -225,33 +225,31 @@ set_tests_properties(${_t}refuses_unqualified_coefficient PROPERTIES ENVIRONMENT
 #     listed pair, states of another composition (the file's header names it), a missing file.
 set(_states_deck ${CMAKE_CURRENT_SOURCE_DIR}/in.states.lmp)
 file(WRITE ${_runs}/states_full.txt "# thmc contact states\nformat 1\nthmc 0.1.0\ncomposition full\ncontacts 0\ncolumns id_i id_j\n")
-add_test(NAME ${_t}states_refuses_unlisted_contact
-         COMMAND ${_lmp} -in ${_states_deck} -log none -var write ${_runs}/states_moved.txt -var move 0.003 ${_lmp_args})
-set_tests_properties(${_t}states_refuses_unlisted_contact PROPERTIES ENVIRONMENT "${_mpi_env}"
-                     PASS_REGULAR_EXPRESSION "ERROR: thmc/states read: 1 of the 1 contacts of '[^']*states_moved.txt' are not listed pairs of this run")
-add_test(NAME ${_t}states_refuses_other_composition
-         COMMAND ${_lmp} -in ${_states_deck} -log none -var write ${_runs}/states_written.txt
-                 -var read ${_runs}/states_full.txt ${_lmp_args})
-set_tests_properties(${_t}states_refuses_other_composition PROPERTIES ENVIRONMENT "${_mpi_env}"
-                     PASS_REGULAR_EXPRESSION "ERROR: thmc/states read: thmc: contact states [^ ]*states_full.txt:4: states of the composition 'full'; this law is 'all'")
-add_test(NAME ${_t}states_refuses_missing_file
-         COMMAND ${_lmp} -in ${_states_deck} -log none -var write ${_runs}/states_written2.txt
-                 -var read ${_runs}/no_such_states.txt ${_lmp_args})
-set_tests_properties(${_t}states_refuses_missing_file PROPERTIES ENVIRONMENT "${_mpi_env}"
-                     PASS_REGULAR_EXPRESSION "ERROR: thmc/states read: cannot read '[^']*no_such_states.txt': No such file or directory")
+function(states_refused tag regex)  # ARGN: the deck's variables
+  add_test(NAME ${_t}states_refuses_${tag} COMMAND ${_lmp} -in ${_states_deck} -log none ${ARGN} ${_lmp_args})
+  set_tests_properties(${_t}states_refuses_${tag} PROPERTIES ENVIRONMENT "${_mpi_env}"
+                       PASS_REGULAR_EXPRESSION "ERROR: thmc/states read: ${regex}")
+endfunction()
+states_refused(unlisted_contact "1 of the 1 contacts of '[^']*states_moved.txt' are not listed pairs of this run"
+               -var write ${_runs}/states_moved.txt -var move 0.003)
+states_refused(other_composition
+               "thmc: contact states [^ ]*states_full.txt:4: states of the composition 'full'; this law is 'all'"
+               -var write ${_runs}/states_written.txt -var read ${_runs}/states_full.txt)
+states_refused(missing_file "cannot read '[^']*no_such_states.txt': No such file or directory"
+               -var write ${_runs}/states_written2.txt -var read ${_runs}/no_such_states.txt)
 
 # 2h. A pair_coeff value is read and checked by the library (thmc::set_parameter): a value with a
 #     unit typed after it, and one beyond its unit's physical range (docs/physics.md 17), refused.
-add_test(NAME ${_t}refuses_coefficient_text
-         COMMAND ${_lmp} -in ${_deck} -log none -var friction "particle.youngs_modulus 700MPa" -var steps 10
-                 -var out ${_runs}/refused_text.txt -var csv ${_runs}/refused_text.csv ${_lmp_args})
-set_tests_properties(${_t}refuses_coefficient_text PROPERTIES ENVIRONMENT "${_mpi_env}"
-                     PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: invalid particle.youngs_modulus = '700MPa' Pa .not a finite number.")
-add_test(NAME ${_t}refuses_coefficient_beyond_physical_range
-         COMMAND ${_lmp} -in ${_deck} -log none -var friction "particle.youngs_modulus 7e14" -var steps 10
-                 -var out ${_runs}/refused_range.txt -var csv ${_runs}/refused_range.csv ${_lmp_args})
-set_tests_properties(${_t}refuses_coefficient_beyond_physical_range PROPERTIES ENVIRONMENT "${_mpi_env}"
-                     PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: invalid particle.youngs_modulus = 7e.14 Pa .must be at most 1e.13 Pa in magnitude")
+function(refused_coefficient tag coefficient regex)
+  add_test(NAME ${_t}refuses_coefficient_${tag}
+           COMMAND ${_lmp} -in ${_deck} -log none -var friction "${coefficient}" -var steps 10
+                   -var out ${_runs}/refused_${tag}.txt -var csv ${_runs}/refused_${tag}.csv ${_lmp_args})
+  set_tests_properties(${_t}refuses_coefficient_${tag} PROPERTIES ENVIRONMENT "${_mpi_env}"
+                       PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: invalid ${regex}")
+endfunction()
+refused_coefficient(text "particle.youngs_modulus 700MPa" "particle.youngs_modulus = '700MPa' Pa .not a finite number.")
+refused_coefficient(beyond_physical_range "particle.youngs_modulus 7e14"
+                    "particle.youngs_modulus = 7e.14 Pa .must be at most 1e.13 Pa in magnitude")
 
 # 2e. A possible environment outside the data the correlations were fitted on (docs/physics.md
 #     17): answered, with one LAMMPS warning per cause (here the hydrate-ice branch of a saline pore
