@@ -312,7 +312,8 @@ template <class Object>
 bool fields_valid(const Object& object) noexcept {
   const FieldChecks& c = field_checks<Object>();
   const char* base = reinterpret_cast<const char*>(&object);
-  bool ok = bits_in_range(base, c.doubles) & bits_in_range(base, c.floats);
+  bool ok = bits_in_range(base, c.doubles);
+  ok &= bits_in_range(base, c.floats);
   for (const auto& [offset, codes] : c.codes) ok &= int(static_cast<unsigned char>(base[offset])) < codes;
   for (const auto& [offset, single] : c.directions) {
     const double n2 = single ? direction_norm2<float>(base + offset) : direction_norm2<double>(base + offset);
@@ -343,7 +344,7 @@ THMC_INLINE bool field_is_valid(const FieldInfo& f, const UnitRange& r, const V&
     const double n2 = double(v.x) * double(v.x) + double(v.y) * double(v.y) + double(v.z) * double(v.z);
     return std::isfinite(n2) && (n2 == 0 || std::fabs(n2 - 1) <= direction_tolerance);
   } else {
-    return real_in_range(v.x, r) & real_in_range(v.y, r) & real_in_range(v.z, r);
+    return real_in_range(v.x, r) && real_in_range(v.y, r) && real_in_range(v.z, r);
   }
 }
 
