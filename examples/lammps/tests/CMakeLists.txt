@@ -106,7 +106,7 @@ endfunction()
 #    off-diagonal yz column, whose largest value is about 0.1 % of the largest diagonal one).
 run_sample(full 1)
 run_sample(split 1 -var mode split)
-run_sample(first 1 -var mode first)
+run_sample(first 1 -var mode first -var states_out ${_runs}/sample.states)
 set_tests_properties(${_t}run_first PROPERTIES FIXTURES_SETUP "first;restart_file")
 run_sample(second 1 -var mode second)
 set_tests_properties(${_t}run_second PROPERTIES FIXTURES_REQUIRED restart_file)
@@ -316,6 +316,27 @@ if(MPIEXEC_EXECUTABLE)
   run_sample(second_np2 2 -var mode second)
   set_tests_properties(${_t}run_second_np2 PROPERTIES FIXTURES_REQUIRED restart_file)
   compare(restart_on_2_ranks split second_np2 1e-9 ${_after})
+  # Portable states across rank counts: the contact states written as text on 1 rank at the split
+  # (run first) and read on 2 over the restart's history: every contact found (a read refuses a
+  # contact that is not a listed pair) and the same run to the bit as from the restart alone. The
+  # control: the states of a run whose bonds took the other reading of L (normalisation exact, other
+  # strengths and stiffnesses) read the same way must change the table, or the first check would
+  # not see the file.
+  run_sample(second_np2_states 2 -var mode second -var states_in ${_runs}/sample.states)
+  set_tests_properties(${_t}run_second_np2_states PROPERTIES FIXTURES_REQUIRED restart_file)
+  compare(states_on_2_ranks second_np2 second_np2_states 0 ${_after})
+  set(_restart exact_states.restart)
+  run_sample(first_exact_states 1 -var mode first -var normalisation exact
+             -var states_out ${_runs}/exact.states)
+  set(_restart sample.restart)
+  run_sample(second_np2_exact_states 2 -var mode second -var states_in ${_runs}/exact.states)
+  set_tests_properties(${_t}run_second_np2_exact_states PROPERTIES FIXTURES_REQUIRED "restart_file;first_exact_states")
+  add_test(NAME ${_t}states_on_2_ranks_matter
+           COMMAND thmc_lammps_compare_tables ${_runs}/second_np2.txt ${_runs}/second_np2_exact_states.txt 0
+                   ${_counts} ${_after})
+  set_tests_properties(${_t}states_on_2_ranks_matter PROPERTIES
+                       FIXTURES_REQUIRED "second_np2;second_np2_exact_states"
+                       PASS_REGULAR_EXPRESSION "compare_tables: step [0-9]+ column [0-9]+: ")
 else()
   add_test(NAME ${_t}ranks_1_vs_2
            COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: no mpiexec found (FindMPI): the 2-rank tests need one")
