@@ -89,13 +89,16 @@ def summary(runs, markdown=False):
             cells += [fmt(v, 3 if unit != "MPa" else 2), off(v, paper) if v is not None else "-"]
         rows.append(cells)
 
+    def structural(r):  # the e-p' knee where the breakage curve has one too; else no structural yield
+        return yield_mpa(r, "yield_macro") if r.get("yield_micro") else None
+
     for w in (0, 3, 6, 10):
         row("IC macro yield", f"{w}", PAPER_IC[w][0],
-            [next((yield_mpa(r, "yield_macro") for r in pick("ic", n, salinity_wt_percent=w)), None) for n in norms])
+            [next((structural(r) for r in pick("ic", n, salinity_wt_percent=w)), None) for n in norms])
     for eta in (0.3, 0.6, 0.9):
         for w in (0, 3, 6, 10):
             row(f"CSR {eta:g} macro yield", f"{w}", PAPER_CSR[(eta, w)][0],
-                [next((yield_mpa(r, "yield_macro") for r in pick("csr", n, salinity_wt_percent=w, stress_ratio=eta)),
+                [next((structural(r) for r in pick("csr", n, salinity_wt_percent=w, stress_ratio=eta)),
                       None) for n in norms])
     for s3 in (1e6, 3e6, 5e6):
         for k, key in enumerate(("peak_q_Pa", "residual_q_Pa")):
@@ -110,6 +113,7 @@ def summary(runs, markdown=False):
         header += [f"{n}", "off"]
     print_table("Summary: this model beside the paper (macro yield; CTC: change per +1 wt%, least squares)",
                 header, rows, markdown)
+    print("\n- : no structural yield in the range (no knee of the breakage curve below 40 MPa, or no run).")
 
 
 def tables(runs, markdown=False):
