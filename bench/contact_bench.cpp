@@ -3,8 +3,11 @@
 //
 // A contact update is what a host does per contact and step: gather the two spheres' kinematics,
 // call ContactModel::update (the in-place form of step), and add forces and torques to both spheres.
-// items_per_second is contacts per second; counters give bytes of state per contact.
+// items_per_second is contacts per second; counters give bytes of state per contact. The Checked
+// variant validates each state and kinematics first (thmc::validate_state, thmc::validate), as a
+// host does with input from outside (the Python module's step_batch).
 #include <thmc/bond/law.hpp>
+#include <thmc/host.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -60,7 +63,7 @@ Scene make_scene(std::size_t contacts, Real gap) {
 
 enum class Bonds { none, intact, broken };
 
-template <unsigned Features>
+template <unsigned Features, bool Checked = false>
 void run(benchmark::State& bm, Real gap, Bonds bonds) {
   using Model = thmc::ContactModel<Real, Features>;
   const auto contacts = static_cast<std::size_t>(bm.range(0));
@@ -81,6 +84,10 @@ void run(benchmark::State& bm, Real gap, Bonds bonds) {
     for (std::size_t c = 0; c < contacts; ++c) {
       const std::uint32_t i = s.i[c], j = s.j[c];
       const thmc::PairKinematics<Real> k{s.x[i], s.x[j], s.v[i], s.v[j], s.w[i], s.w[j], s.r[i], s.r[j]};
+      if constexpr (Checked) {
+        thmc::validate_state(states[c]);
+        thmc::validate(k);
+      }
       const thmc::ContactForces<Real> out = Model::update(params, states[c], k, dt, step);
       s.f[i] += out.force_i;
       s.f[j] -= out.force_i;
@@ -106,6 +113,7 @@ namespace f = thmc::feature;
 void BM_ParticleContact(benchmark::State& bm) { run<f::particle_only>(bm, -1e-7, Bonds::none); }
 void BM_ParticleContactNoRollingTwisting(benchmark::State& bm) { run<0>(bm, -1e-7, Bonds::none); }
 void BM_BondedContactFull(benchmark::State& bm) { run<f::full>(bm, 1e-7, Bonds::intact); }
+void BM_BondedContactFullChecked(benchmark::State& bm) { run<f::full, true>(bm, 1e-7, Bonds::intact); }
 void BM_BondedContactFullOverlap(benchmark::State& bm) { run<f::full>(bm, -1e-7, Bonds::intact); }
 void BM_BondedContactNoRollingTwisting(benchmark::State& bm) { run<f::bond>(bm, 1e-7, Bonds::intact); }
 void BM_BondedContactBroken(benchmark::State& bm) { run<f::full>(bm, -1e-7, Bonds::broken); }
@@ -115,6 +123,7 @@ void BM_BondedContactEnvironmentUpdates(benchmark::State& bm) { run<f::all>(bm, 
 THMC_CONTACT_BENCH(BM_ParticleContact);
 THMC_CONTACT_BENCH(BM_ParticleContactNoRollingTwisting);
 THMC_CONTACT_BENCH(BM_BondedContactFull);
+THMC_CONTACT_BENCH(BM_BondedContactFullChecked);
 THMC_CONTACT_BENCH(BM_BondedContactFullOverlap);
 THMC_CONTACT_BENCH(BM_BondedContactNoRollingTwisting);
 THMC_CONTACT_BENCH(BM_BondedContactBroken);
