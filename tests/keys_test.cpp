@@ -67,7 +67,13 @@ TEST(Keys, AWrongNameNumberOrValueIsRefusedNamingTheKey) {
   expect_invalid([&] { thmc::set_parameter(p, "grain.youngs_modulus", "7e8"); }, "grain.youngs_modulus",
                  "did you mean 'particle.youngs_modulus'?");
   expect_invalid([&] { thmc::set_parameter(p, "particle.youngs_modulus", "700 MPa"); }, "particle.youngs_modulus",
-                 "= '700 MPa' Pa (not a finite number)");
+                 "= '700 MPa': not a number: 'MPa' after 700 (give the number alone, in Pa)");
+  expect_invalid([&] { thmc::set_parameter(p, "particle.friction", "abc"); }, "particle.friction",
+                 "= 'abc': not a number");
+  expect_invalid([&] { thmc::set_parameter(p, "particle.friction", "1e999"); }, "particle.friction",
+                 "= '1e999': out of the range of a double");
+  expect_invalid([&] { thmc::set_parameter(p, "particle.friction", "nan"); }, "particle.friction",
+                 "= 'nan': must be finite");
   expect_invalid([&] { thmc::set_parameter(p, "particle.friction", "-1"); }, "particle.friction", "= -1 (must be >= 0)");
   expect_invalid([&] { thmc::set_parameter(p, "particle.youngs_modulus", "7e14"); }, "particle.youngs_modulus",
                  "= 7e+14 Pa (must be at most 1e+13 Pa in magnitude");

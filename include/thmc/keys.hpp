@@ -80,6 +80,29 @@ inline std::optional<double> parse_number(const std::string& text) {
   return v;
 }
 
+/// Why `text` is not a number parse_number accepts, for a message that then shows the text as
+/// given (no unit after it): "not a number: 'wt%' after 3 (give the number alone, in wt%)".
+/// "" when it is one. unit: the quantity's SI unit, "" when dimensionless.
+inline std::string number_problem(const std::string& text, const char* unit) {
+  if (parse_number(text)) return "";
+  const std::string in_unit = unit[0] ? std::string(", in ") + unit : std::string();
+  if (text.empty()) return "empty (a number" + (unit[0] ? std::string(" in ") + unit : std::string()) + " is needed)";
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || std::isspace(static_cast<unsigned char>(text[0])))
+    return "not a number" + (unit[0] ? std::string(" (a number in ") + unit + ")" : std::string());
+  if (*end != '\0') {
+    std::string rest(end);
+    rest.erase(0, rest.find_first_not_of(" \t"));
+    return "not a number: '" + rest + "' after " + text.substr(0, std::size_t(end - text.c_str())) +
+           " (give the number alone" + in_unit + ")";
+  }
+  if (errno == ERANGE) return "out of the range of a double";
+  if (!std::isfinite(v)) return "must be finite";
+  return "not a number";
+}
+
 /// " (did you mean 'x'?)" for the name of `names` closest to `name` (closest_name), or "".
 inline std::string did_you_mean(const std::string& name, const std::vector<std::string>& names) {
   const std::string best = closest_name(name, names);
@@ -150,8 +173,7 @@ void set_parameter(Parameters& p, const std::string& name, const std::string& te
   if (k == nullptr)
     throw invalid_argument(name, 0, "thmc: unknown parameter '" + name + "'" + did_you_mean(name, key_names(keys)));
   const std::optional<double> v = parse_number(text);
-  const std::string unit = k->unit[0] ? std::string(" ") + k->unit : "";
-  if (!v) throw invalid_argument(name, 0, "thmc: invalid " + name + " = '" + text + "'" + unit + " (not a finite number)");
+  if (!v) throw invalid_argument(name, 0, "thmc: invalid " + name + " = '" + text + "': " + number_problem(text, k->unit));
   const std::string why = k->problem(Real(*v));
   if (!why.empty()) detail::throw_invalid(name.c_str(), *v, k->unit, why);
   k->field(p) = Real(*v);

@@ -145,6 +145,11 @@ const Key& find(const std::string& name, const std::string& origin) {
   throw config_error(origin + ": key '" + k.name + "' = '" + value + "'" + unit + ": " + why);
 }
 
+/// A value that is not a number: the text as given, without a unit after it, and why.
+[[noreturn]] void not_a_number(const Key& k, const std::string& value, const std::string& origin) {
+  throw config_error(origin + ": key '" + k.name + "' = '" + value + "': " + thmc::number_problem(value, k.unit));
+}
+
 void check_range(const Key& k, double v, const std::string& text, const std::string& origin) {
   if (!std::isfinite(v)) bad(k, text, origin, "must be finite");
   const bool low = k.lo_open ? !(v > k.lo) : !(v >= k.lo);
@@ -159,7 +164,7 @@ void check_range(const Key& k, double v, const std::string& text, const std::str
 void set(Config& c, const Key& k, const std::string& value, const std::string& origin) {
   if (auto d = std::get_if<double Config::*>(&k.field)) {
     const std::optional<double> number = thmc::parse_number(value);
-    if (!number) bad(k, value, origin, "not a number");
+    if (!number) not_a_number(k, value, origin);
     const double v = *number;
     check_range(k, v, value, origin);
     if (k.domain) {
@@ -179,7 +184,7 @@ void set(Config& c, const Key& k, const std::string& value, const std::string& o
     else bad(k, value, origin, "must be true or false");
   } else if (auto l = std::get_if<LibraryField>(&k.field)) {
     const std::optional<double> v = thmc::parse_number(value);
-    if (!v) bad(k, value, origin, "not a number");
+    if (!v) not_a_number(k, value, origin);
     const std::string why = l->key.problem(*v);  // the library's checks of the parameter
     if (!why.empty()) bad(k, value, origin, why);
     l->key.field(c.contact) = *v;

@@ -76,7 +76,12 @@ TEST(Config, BadValuesAreNamed) {
       {"sample.particles=1", "key 'sample.particles' = '1': must be >= 2"},
       {"hydrate.saturation=1.5", "key 'hydrate.saturation' = '1.5': must be > 0 and <= 1"},
       {"hydrate.normalisation=round", "key 'hydrate.normalisation' = 'round': must be one of published|exact|geometric"},
-      {"load.final_stress=abc", "key 'load.final_stress' = 'abc' Pa: not a number"},
+      {"load.final_stress=abc", "key 'load.final_stress' = 'abc': not a number (a number in Pa)"},
+      {"hydrate.salinity=3 wt%", "key 'hydrate.salinity' = '3 wt%': not a number: 'wt%' after 3 (give the number "
+                                 "alone, in wt%)"},
+      {"hydrate.pore_pressure=10MPa", "key 'hydrate.pore_pressure' = '10MPa': not a number: 'MPa' after 10 (give "
+                                      "the number alone, in Pa)"},
+      {"particle.youngs_modulus=", "key 'particle.youngs_modulus' = '': empty (a number in Pa is needed)"},
       {"hydrate.enabled=maybe", "key 'hydrate.enabled' = 'maybe': must be true or false"},
       // input no user can mean, refused with the likely unit mistake (the library's domain)
       {"hydrate.temperature=5", "key 'hydrate.temperature' = '5' K: must be >= 100 K: far colder than any "
@@ -90,7 +95,8 @@ TEST(Config, BadValuesAreNamed) {
       {"particle.stiffness_ratio=1e-9", "key 'particle.stiffness_ratio' = '1e-9': must be at most 1e+06 in magnitude, "
                                         "and 0 or at least 1e-06"},
       {"bond.poisson_ratio=0.7 ", "key 'bond.poisson_ratio' = '0.7': must be in (-1, 0.5]"},
-      {"particle.friction=0.3 # comment", "key 'particle.friction' = '0.3 # comment': not a number"},
+      {"particle.friction=0.3 # comment", "key 'particle.friction' = '0.3 # comment': not a number: '# comment' "
+                                           "after 0.3 (give the number alone)"},
   };
   for (const auto& [assignment, message] : cases) {
     Config c;

@@ -247,7 +247,7 @@ function(refused_coefficient tag coefficient regex)
   set_tests_properties(${_t}refuses_coefficient_${tag} PROPERTIES ENVIRONMENT "${_mpi_env}"
                        PASS_REGULAR_EXPRESSION "ERROR: pair_coeff thmc: thmc: invalid ${regex}")
 endfunction()
-refused_coefficient(text "particle.youngs_modulus 700MPa" "particle.youngs_modulus = '700MPa' Pa .not a finite number.")
+refused_coefficient(text "particle.youngs_modulus 700MPa" "particle.youngs_modulus = '700MPa': not a number: 'MPa' after 700 .give the number alone, in Pa.")
 refused_coefficient(beyond_physical_range "particle.youngs_modulus 7e14"
                     "particle.youngs_modulus = 7e.14 Pa .must be at most 1e.13 Pa in magnitude")
 
