@@ -1,5 +1,15 @@
 cmake_minimum_required(VERSION 3.21)
-project(thmc VERSION 0.1.0 DESCRIPTION "THMC bond contact model for methane-hydrate-bearing sediments"
+# The version is written once, in include/thmc/config.hpp (THMC_VERSION_MAJOR / MINOR / PATCH).
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/include/thmc/config.hpp" _thmc_version_lines
+     REGEX "^#define THMC_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX MATCH "THMC_VERSION_${_part} ([0-9]+)" _thmc_match "${_thmc_version_lines}")
+  set(_thmc_version_${_part} "${CMAKE_MATCH_1}")
+  if(NOT _thmc_match)
+    message(FATAL_ERROR "thmc: THMC_VERSION_${_part} not found in include/thmc/config.hpp")
+  endif()
+endforeach()
+project(thmc VERSION ${_thmc_version_MAJOR}.${_thmc_version_MINOR}.${_thmc_version_PATCH} DESCRIPTION "THMC bond contact model for methane-hydrate-bearing sediments"
         LANGUAGES CXX)
 
 # Everything but the library itself is built by default only when thmc is the top-level project.

@@ -10,6 +10,7 @@ import pytest
 import thmc
 
 STUB = pathlib.Path(thmc.__file__).with_name("__init__.pyi")
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def stub_tree():
@@ -17,7 +18,9 @@ def stub_tree():
 
 
 def test_version_matches_the_cpp_headers_and_the_distribution():
-    assert thmc.__version__ == "0.1.0"
+    config = (ROOT / "include" / "thmc" / "config.hpp").read_text()
+    parts = [re.search(rf"^#define THMC_VERSION_{p} ([0-9]+)$", config, re.M).group(1) for p in ("MAJOR", "MINOR", "PATCH")]
+    assert thmc.__version__ == ".".join(parts)
     try:
         from importlib.metadata import PackageNotFoundError, version
         assert version("thmc") == thmc.__version__
