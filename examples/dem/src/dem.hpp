@@ -369,10 +369,10 @@ void analyse_run(const std::string& dir);
 void write_atomically(const std::string& path, const std::string& data);
 std::string read_file(const std::string& path);
 
-/// The checkpoint file (format version 5), all integers in the writing machine's byte order:
+/// The checkpoint file (format version checkpoint_format::version), all integers in the writing machine's byte order:
 ///
 ///   offset size  field
-///        0    8  magic "THMCDEM5" (the last character is the format version)
+///        0    8  magic "THMCDEM7" (the last character is the format version)
 ///        8    4  header size (64)
 ///       12    4  byte-order mark 0x01020304
 ///       16    8  payload size (bytes after the header)
@@ -384,9 +384,10 @@ std::string read_file(const std::string& path);
 ///       52    8  reserved (0)
 ///       60    4  CRC-32 of header bytes 0..59
 ///       64       payload: scene text (u64 length + `key = value` lines), state (state_bytes()),
-///                timers (wall and CPU seconds, for summary.json)
+///                for summary.json: timers (wall and CPU seconds) and the fitted-range caveats met
+///                (thmc::Caveats::bits)
 namespace checkpoint_format {
-inline constexpr int version = 6;  // 6: one-byte codes in the contact state (thmc::Code)
+inline constexpr int version = 7;  // 7: the caveats met; 6: one-byte codes in the contact state (thmc::Code)
 inline constexpr char magic[8] = {'T', 'H', 'M', 'C', 'D', 'E', 'M', char('0' + version)};
 inline constexpr std::size_t header_size = 64;
 inline constexpr std::uint32_t byte_order_mark = 0x01020304u;

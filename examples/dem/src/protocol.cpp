@@ -333,6 +333,7 @@ void Simulation::load_contacts(const std::string& text, const std::string& sourc
 
 void Simulation::load_sample(std::string file) {  // a copy: restore() replaces cfg_
   const Config wanted = cfg_;
+  const thmc::CaveatLog met = caveats_;  // this run's, not the preparation's
   restore(read_file(file), file);
   if (stage_ != Stage::done || cfg_.test != "prepare")
     throw config_error("config: key 'sample.file' = '" + file + "': not a prepared sample (run test=prepare)");
@@ -344,6 +345,7 @@ void Simulation::load_sample(std::string file) {  // a copy: restore() replaces 
   rows_.clear();
   wall_seconds_ = cpu_seconds_ = load_wall_seconds_ = load_cpu_seconds_ = 0;  // this run's time only
   load_steps_timed_ = 0;
+  caveats_ = met;
   after_preparation();
 }
 
@@ -616,6 +618,14 @@ void Simulation::serialise_state(Archive& a) {
 template <class Archive>
 void Simulation::serialise_timers(Archive& a) {  // for the summary only
   a(wall_seconds_), a(cpu_seconds_), a(load_wall_seconds_), a(load_cpu_seconds_), a(load_steps_timed_);
+  // The fitted-range caveats met so far: a resumed run's summary.json lists them too, and their
+  // warnings are not printed again.
+  std::uint32_t caveat_bits = caveats_.seen().bits();
+  a(caveat_bits);
+  if constexpr (std::is_same_v<Archive, Reader>) {
+    caveats_ = thmc::CaveatLog{};
+    caveats_.first_seen(thmc::Caveats::from_bits(caveat_bits));
+  }
 }
 
 std::string Simulation::state_bytes() const {

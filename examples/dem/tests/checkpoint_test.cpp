@@ -169,7 +169,7 @@ TEST(CheckpointFormat, StateLayoutComesFromTheDescriptors) {
 TEST_F(Checkpoints, HeaderRecordsTheFormatAndTheLayout) {
   const std::string b = good_checkpoint();
   ASSERT_GT(b.size(), fmt::header_size);
-  EXPECT_EQ(std::string(b.data(), 8), "THMCDEM6");
+  EXPECT_EQ(std::string(b.data(), 8), "THMCDEM7");
   EXPECT_EQ(field<std::uint32_t>(b, fmt::header_size_at), fmt::header_size);
   EXPECT_EQ(field<std::uint64_t>(b, fmt::payload_size_at), b.size() - fmt::header_size);
   EXPECT_EQ(field<std::uint32_t>(b, fmt::payload_crc_at), fmt::crc32(b.data() + fmt::header_size, b.size() - fmt::header_size));
@@ -286,20 +286,20 @@ TEST_F(Checkpoints, ResealedInconsistentRecordsAreRefused) {
 }
 
 TEST_F(Checkpoints, OtherVersionIsRefusedAndNamed) {
-  // Breaks: the format version (an older "THMCDEM5" file, written before the codes of the contact
-  // state became one byte; a newer "THMCDEM7"), the contact state of
+  // Breaks: the format version (an older "THMCDEM6" file, written before the checkpoint kept the
+  // caveats met; a newer "THMCDEM8"), the contact state of
   // another feature composition (size and layout, as a build of another thmc would write), a layout
   // that differs at the same size, another record layout. Survives: each is refused with the
   // version or layout it has and the one this build expects.
   const std::string b = good_checkpoint();
   Simulation sim(base());
   std::string older = b;
-  older[7] = '5';
+  older[7] = '6';
   EXPECT_TRUE(contains(refusal(sim, older, "old.bin"),
-                       "checkpoint 'old.bin': checkpoint format version 5, expected 6"));
+                       "checkpoint 'old.bin': checkpoint format version 6, expected 7"));
   std::string newer = b;
-  newer[7] = '7';
-  EXPECT_TRUE(contains(refusal(sim, newer, "new.bin"), "checkpoint format version 7, expected 6"));
+  newer[7] = '8';
+  EXPECT_TRUE(contains(refusal(sim, newer, "new.bin"), "checkpoint format version 8, expected 7"));
 
   using Other = thmc::ContactModel<double, thmc::feature::full>::State;  // one field fewer (no E_b)
   std::string other = b;
@@ -354,6 +354,31 @@ std::string under_file_size_limit(rlim_t limit, Body body) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   return got;
+}
+
+TEST_F(Checkpoints, TheCaveatsMetResumeWithTheRun) {
+  // A run outside the fitted range (25 wt%, above the most saline series) from a prepared sample
+  // whose own scene is inside: the run has its own caveat (not the preparation's), and a
+  // checkpoint of it resumes with that caveat (summary.json lists it) without printing its warning
+  // again. Format 6 did not keep it: a resumed run lost the caveats met before the checkpoint.
+  Config c = base();
+  c.salinity = 25;
+  c.temperature = 265;
+  testing::internal::CaptureStderr();
+  Simulation s(c);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_TRUE(contains(printed, "warning: salinity_above_data")) << printed;
+  ASSERT_TRUE(s.fitted_range_caveats().has(thmc::Caveat::salinity_above_data));
+  s.advance(50);
+  const std::string bytes = s.checkpoint();
+
+  Simulation back(base());  // 278 K, 10 wt%: inside the data, no caveat of its own
+  EXPECT_TRUE(back.fitted_range_caveats().empty());
+  testing::internal::CaptureStderr();
+  back.restore(bytes, "caveats.bin");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(back.fitted_range_caveats(), s.fitted_range_caveats());
+  EXPECT_EQ(back.state_bytes(), s.state_bytes());
 }
 
 TEST_F(Checkpoints, FailedWriteLeavesThePreviousCheckpoint) {
