@@ -90,6 +90,13 @@ output.dir=${CMAKE_CURRENT_BINARY_DIR}/exit_status >/dev/null 2>&1; test $? -eq 
   add_test(NAME thmc_dem_cli_impossible_saturation COMMAND thmc_dem hydrate.saturation=1.5)
   set_tests_properties(thmc_dem_cli_impossible_saturation PROPERTIES LABELS dem
                        PASS_REGULAR_EXPRESSION "key 'hydrate.saturation' = '1.5': must be > 0 and <= 1")
+  # The paper's results, written once in docs/physics.md section 9, as the report scripts read them.
+  find_program(_thmc_python3 NAMES python3)
+  if(_thmc_python3)
+    add_test(NAME thmc_dem_paper_targets COMMAND ${_thmc_python3} ${CMAKE_CURRENT_SOURCE_DIR}/paper_targets.py)
+    set_tests_properties(thmc_dem_paper_targets PROPERTIES LABELS dem
+                         PASS_REGULAR_EXPRESSION "paper targets read from")
+  endif()
   # The VTK output (XML PolyData, .pvd series) read back by VTK's own reader (Debian's python3-vtk9).
   set(_thmc_vtk_python /usr/bin/python3)
   execute_process(COMMAND ${_thmc_vtk_python} -c "import vtk" RESULT_VARIABLE _thmc_no_vtk OUTPUT_QUIET ERROR_QUIET)

@@ -20,9 +20,11 @@ import os
 import subprocess
 import sys
 
-PAPER = {  # docs/physics.md section 9, IC structural yield (Pa)
-    "paper-ic": "0:8.39e6,3:7.30e6,6:4.46e6,10:2.30e6",
-    "paper-ic-micro": "0:8.30e6,3:7.20e6,6:4.37e6,10:2.30e6",
+from paper_targets import PAPER_IC  # docs/physics.md section 9, IC structural yield (MPa)
+
+PAPER = {  # as targets, Pa
+    "paper-ic": ",".join(f"{w}:{macro:g}e6" for w, (macro, _) in PAPER_IC.items()),
+    "paper-ic-micro": ",".join(f"{w}:{micro:g}e6" for w, (_, micro) in PAPER_IC.items()),
 }
 
 

@@ -13,14 +13,8 @@ import json
 import sys
 from pathlib import Path
 
-# The paper's structural yield stresses (MPa), macro (e-p') and micro (breakage ratio).
-PAPER_IC = {0: (8.39, 8.30), 3: (7.30, 7.20), 6: (4.46, 4.37), 10: (2.30, 2.30)}
-PAPER_CSR = {  # (eta, w): (macro, micro)
-    (0.3, 0): (3.31, 3.27), (0.6, 0): (5.39, 5.35), (0.9, 0): (6.72, 6.64),
-    (0.3, 3): (2.88, 2.80), (0.6, 3): (4.59, 4.53), (0.9, 3): (5.70, 5.59),
-    (0.3, 6): (2.26, 2.18), (0.6, 6): (3.53, 3.48), (0.9, 6): (4.32, 4.27),
-    (0.3, 10): (1.30, 1.19), (0.6, 10): (1.96, 1.88), (0.9, 10): (3.17, 3.11),
-}
+# The paper's results (structural yield, MPa, macro and micro; CTC slopes): docs/physics.md section 9.
+from paper_targets import PAPER_CSR, PAPER_CTC_SLOPE, PAPER_IC  # noqa: E402
 STAGE_LOAD = 2  # Stage::load
 
 
@@ -72,7 +66,6 @@ def print_table(title, header, rows, markdown):
             print("  ".join(c.rjust(w) for c, w in zip(r, widths)))
 
 
-PAPER_CTC_SLOPE = (-0.3, -0.06)  # MPa per +1 wt%: peak, residual (docs/physics.md section 9)
 
 
 def summary(runs, markdown=False):

@@ -21,12 +21,9 @@ import os
 import re
 import statistics
 
-PAPER = {0: (8.39, 8.30), 3: (7.30, 7.20), 6: (4.46, 4.37), 10: (2.30, 2.30)}  # MPa, macro, micro
-PAPER_CSR = {  # (eta, w): macro yield, MPa (docs/physics.md 9)
-    (0.3, 0): 3.31, (0.6, 0): 5.39, (0.9, 0): 6.72, (0.3, 3): 2.88, (0.6, 3): 4.59, (0.9, 3): 5.70,
-    (0.3, 6): 2.26, (0.6, 6): 3.53, (0.9, 6): 4.32, (0.3, 10): 1.30, (0.6, 10): 1.96, (0.9, 10): 3.17,
-}
-PAPER_CTC_SLOPE = (-0.3, -0.06)  # MPa per wt%: peak and residual deviator (the paper's Figs. 19-22)
+from paper_targets import PAPER_CSR as _PAPER_CSR, PAPER_CTC_SLOPE, PAPER_IC as PAPER  # docs/physics.md 9
+
+PAPER_CSR = {k: v[0] for k, v in _PAPER_CSR.items()}  # (eta, w): macro yield, MPa
 WS = (0, 3, 6, 10)
 
 
