@@ -85,15 +85,16 @@ def summary(runs, markdown=False):
     def structural(r):  # the e-p' knee where the breakage curve has one too; else no structural yield
         return yield_mpa(r, "yield_macro") if r.get("yield_micro") else None
 
-    for w in (0, 3, 6, 10):
+    ran = {r["test"] for r in runs if r.get("hydrate")}  # the tests of these runs: rows for those only
+    for w in (0, 3, 6, 10) if "ic" in ran else ():
         row("IC macro yield", f"{w}", PAPER_IC[w][0],
             [next((structural(r) for r in pick("ic", n, salinity_wt_percent=w)), None) for n in norms])
-    for eta in (0.3, 0.6, 0.9):
+    for eta in (0.3, 0.6, 0.9) if "csr" in ran else ():
         for w in (0, 3, 6, 10):
             row(f"CSR {eta:g} macro yield", f"{w}", PAPER_CSR[(eta, w)][0],
                 [next((structural(r) for r in pick("csr", n, salinity_wt_percent=w, stress_ratio=eta)),
                       None) for n in norms])
-    for s3 in (1e6, 3e6, 5e6):
+    for s3 in (1e6, 3e6, 5e6) if "ctc" in ran else ():
         for k, key in enumerate(("peak_q_Pa", "residual_q_Pa")):
             values = []
             for n in norms:
@@ -106,7 +107,7 @@ def summary(runs, markdown=False):
         header += [f"{n}", "off"]
     print_table("Summary: this model beside the paper (macro yield; CTC: change per +1 wt%, least squares)",
                 header, rows, markdown)
-    print("\n- : no structural yield in the range (no knee of the breakage curve below 40 MPa, or no run).")
+    print("\n- : no structural yield in the range (no knee of the breakage curve below 40 MPa), or no run.")
 
 
 def tables(runs, markdown=False):
