@@ -36,6 +36,14 @@ using namespace LAMMPS_NS::pair_thmc_detail;
 
 void PairThmc::settings(int narg, char **arg) {
   int iarg = 0;
+  // A keyword of two values at arg[iarg]: true for `first`, false for `second`, else an error.
+  const auto choice = [&](const char *keyword, const char *first, const char *second) {
+    if (iarg + 2 > narg) error->all(FLERR, fmt::format("pair_style thmc: {} needs {} or {}", keyword, first, second));
+    if (strcmp(arg[iarg + 1], first) == 0) return true;
+    if (strcmp(arg[iarg + 1], second) != 0)
+      error->all(FLERR, fmt::format("pair_style thmc: {} {}: expected {} or {}", keyword, arg[iarg + 1], first, second));
+    return false;
+  };
   while (iarg < narg) {
     if (strcmp(arg[iarg], "environment") == 0) {
       if (iarg + 4 > narg) error->all(FLERR, "pair_style thmc: environment needs T (K) P (Pa) w (wt% NaCl)");
@@ -61,10 +69,7 @@ void PairThmc::settings(int narg, char **arg) {
       if (update_every < 0) error->all(FLERR, "pair_style thmc: update N must be >= 0");
       iarg += 2;
     } else if (strcmp(arg[iarg], "kernel") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "pair_style thmc: kernel needs batch or scalar");
-      if (strcmp(arg[iarg + 1], "batch") == 0) batch_kernel = true;
-      else if (strcmp(arg[iarg + 1], "scalar") == 0) batch_kernel = false;
-      else error->all(FLERR, std::string("pair_style thmc: kernel ") + arg[iarg + 1] + ": expected batch or scalar");
+      batch_kernel = choice("kernel", "batch", "scalar");
       iarg += 2;
     } else if (strcmp(arg[iarg], "normalisation") == 0) {
       if (iarg + 2 > narg)
@@ -89,10 +94,7 @@ void PairThmc::settings(int narg, char **arg) {
       }
       iarg += 3;
     } else if (strcmp(arg[iarg], "energy") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "pair_style thmc: energy needs yes or no");
-      if (strcmp(arg[iarg + 1], "yes") == 0) energy_on = true;
-      else if (strcmp(arg[iarg + 1], "no") == 0) energy_on = false;
-      else error->all(FLERR, std::string("pair_style thmc: energy ") + arg[iarg + 1] + ": expected yes or no");
+      energy_on = choice("energy", "yes", "no");
       iarg += 2;
     } else {
       error->all(FLERR, std::string("pair_style thmc: unknown keyword ") + arg[iarg]);
