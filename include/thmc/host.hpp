@@ -212,18 +212,6 @@ THMC_HD inline ContactFrame<Real> plane_contact_frame(const Vec3<Real>& position
 }
 
 namespace detail {
-/// The physical range of each described field of Object, in field order (found once per type).
-template <class Object>
-const std::vector<UnitRange>& field_ranges() {
-  static const std::vector<UnitRange> ranges = [] {
-    std::vector<UnitRange> r;
-    const Object o{};
-    for_each_field(o, [&r](const FieldInfo& f, const auto&) { r.push_back(unit_range(f.unit)); });
-    return r;
-  }();
-  return ranges;
-}
-
 /// One real's range as an interval of the bits of |v| (IEEE 754 magnitudes order as their bits):
 /// |v| is 0 or in [floor, limit] iff (bits - lo) <= span, unsigned, or bits == 0. NaN and inf
 /// lie above every limit.
@@ -299,6 +287,11 @@ inline bool bits_in_range(const char* base, const std::vector<BitRange<Bits>>& r
   return ok;
 }
 
+/// Whether |n|^2 is that of a unit vector, or of the zero vector of a direction not set yet.
+inline bool direction_norm2_valid(double n2) noexcept {
+  return std::isfinite(n2) && (n2 == 0 || std::fabs(n2 - 1) <= direction_tolerance);
+}
+
 template <class R>
 inline double direction_norm2(const char* at) noexcept {
   R x[3];
@@ -317,16 +310,15 @@ bool fields_valid(const Object& object) noexcept {
   for (const auto& [offset, codes] : c.codes) ok &= int(static_cast<unsigned char>(base[offset])) < codes;
   for (const auto& [offset, single] : c.directions) {
     const double n2 = single ? direction_norm2<float>(base + offset) : direction_norm2<double>(base + offset);
-    ok &= std::isfinite(n2) && (n2 == 0 || std::fabs(n2 - 1) <= direction_tolerance);
+    ok &= direction_norm2_valid(n2);
   }
   return ok;
 }
 
-/// Finite and in r (NaN and inf fail the first comparison).
+/// Finite and in r (NaN fails every comparison).
 template <class Real>
 THMC_INLINE bool real_in_range(Real v, const UnitRange& r) noexcept {
-  const double a = std::fabs(double(v));
-  return (a <= r.limit) & ((a >= r.floor) | (a == 0));  // no branches: a valid input costs a few comparisons
+  return in_unit_range(std::fabs(double(v)), r);
 }
 
 /// Whether one described field passes validate_state's checks: reals finite and in their unit's
@@ -341,8 +333,7 @@ THMC_INLINE bool field_is_valid(const FieldInfo& f, const UnitRange& r, const V&
   } else if constexpr (std::is_integral_v<V>) {
     return true;
   } else if (f.direction) {
-    const double n2 = double(v.x) * double(v.x) + double(v.y) * double(v.y) + double(v.z) * double(v.z);
-    return std::isfinite(n2) && (n2 == 0 || std::fabs(n2 - 1) <= direction_tolerance);
+    return direction_norm2_valid(double(v.x) * double(v.x) + double(v.y) * double(v.y) + double(v.z) * double(v.z));
   } else {
     return real_in_range(v.x, r) && real_in_range(v.y, r) && real_in_range(v.z, r);
   }
@@ -359,10 +350,9 @@ void require_in_unit_range(const char* name, Real v, const UnitRange& r) {
 /// (a vector's component as "<prefix><field>.x").
 template <class Object>
 void throw_for_invalid_field(const Object& object, const char* prefix) {
-  std::size_t index = 0;
-  for_each_field(object, [prefix, &index](const FieldInfo& f, const auto& v) {
+  for_each_field(object, [prefix](const FieldInfo& f, const auto& v) {
     using V = std::remove_cv_t<std::remove_reference_t<decltype(v)>>;
-    const UnitRange& r = field_ranges<Object>()[index++];
+    const UnitRange r = unit_range(f.unit);
     if (field_is_valid(f, r, v)) return;
     const std::string name = std::string(prefix) + f.name;
     if constexpr (std::is_floating_point_v<V>) {

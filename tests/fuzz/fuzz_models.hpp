@@ -161,12 +161,7 @@ void expect_valid_state(const char* function, const State& s) {
 /// Whether a state passes validate_state (each field in its physical range, thmc::unit_ranges).
 template <class State>
 bool in_physical_range(const State& s) {
-  try {
-    thmc::validate_state(s);
-    return true;
-  } catch (const thmc::invalid_argument&) {
-    return false;
-  }
+  return thmc::detail::fields_valid(s);  // validate_state's test, without the throw
 }
 
 /// The bits of every described field, in order (NaN-safe, padding-free comparison of states).
