@@ -107,6 +107,7 @@ endif()
 # the settings and coefficients, the restart files.
 set(THMC_LAMMPS_STYLE_SOURCES src/pair_thmc.cpp src/pair_thmc_bonds.cpp src/pair_thmc_settings.cpp
                               src/pair_thmc_restart.cpp src/pair_thmc_states.cpp src/thmc_states.cpp
+                              src/pair_thmc_replay.cpp src/thmc_replay.cpp
                               src/fix_thmc_form.cpp src/compute_thmc_per_atom.cpp
                               src/compute_thmc_stress_atom.cpp src/compute_thmc_energy_atom.cpp)
 add_library(thmc_lammps_styles OBJECT ${THMC_LAMMPS_STYLE_SOURCES} src/thmc_register.cpp)

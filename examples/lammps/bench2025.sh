@@ -70,6 +70,8 @@ run_case() {  # CASE NP REPEAT (case thmc_scalar: style thmc, kernel scalar)
   [ "$1" = thmc_scalar ] && kernel=scalar
   local cmd=("$lmp" -in "$deck" -log "$log" -screen none -var plugin "$plugin" -var n "$cells" -var steps "$steps"
              -var style "$style" -var kernel "$kernel" -var sample "$work/bench")
+  # after pair thmc's timed run on 1 rank: the kernels alone on its contacts (command thmc/replay)
+  [ "$1" = thmc ] && [ "$np" -eq 1 ] && cmd+=(-var replay 5)
   if [ "$np" -eq 1 ]; then /usr/bin/time -f "%M" -o "$log.rss" "${cmd[@]}"; else mpirun -np "$np" "${cmd[@]}"; fi
 }
 for r in $(seq 1 "$repeats"); do
@@ -115,3 +117,16 @@ for style in $cases; do
     printf "%-13s %5d %9s %9s %9.4g %8.4g %10s %9.4g %8s %10s\n" "$label" "$np" "$c" "$n" "$f" "$b" "$ns" "$l" "$speed" "$mem"
   done
 done
+
+# 3. The kernels alone on pair thmc's contacts (thmc/replay after its 1-rank runs: the contacts of
+# the last step, in the list's order, states copied into one array; medians of 5 passes, then the
+# median over the repeats), against the pair's own time per contact in the same runs.
+replay() { awk -v k="$1" '/^thmc\/replay:/ {for (f = 1; f <= NF; f++) if ($f == k) v = $(f + 1)} END {print v}' "$2"; }
+rb=$(for r in $(seq 1 "$repeats"); do replay batch "$work/log.thmc.1.$r"; done | median)
+rs=$(for r in $(seq 1 "$repeats"); do replay scalar "$work/log.thmc.1.$r"; done | median)
+pb=$(for r in $(seq 1 "$repeats"); do force_time "$work/log.thmc.1.$r"; done | median)
+ps=$(for r in $(seq 1 "$repeats"); do force_time "$work/log.thmc_scalar.1.$r"; done | median)
+awk -v rb="$rb" -v rs="$rs" -v pb="$pb" -v ps="$ps" -v c="$contacts" -v s="$steps" 'BEGIN {
+  nb = pb / (c * s) * 1e9; ns = ps / (c * s) * 1e9
+  printf "\nkernel alone (thmc/replay, 1 rank): batch %.1f ns, scalar %.1f ns per contact\n", rb, rs
+  printf "pair thmc / kernel alone: batch %.1f / %.1f = %.2f, scalar %.1f / %.1f = %.2f\n", nb, rb, nb / rb, ns, rs, ns / rs }'

@@ -122,9 +122,13 @@ void PairThmc::compute(int eflag, int vflag) {
 
   // The contact loop: gather a listed pair, step it with the library's kernel, scatter the result.
   StepSums sums;
+  // The bond / grain virial (compute pair thmc 14-25) on the steps LAMMPS tallies energy or virial:
+  // those on which compute pair (an energy compute) or a pressure is evaluated; 0 on the others.
+  sums.tally_virial = eflag_global || vflag_global;
   if (energy_on) step_contacts<EnergyModel>(commit, step_dt, step, sums);
   else step_contacts<Model>(commit, step_dt, step, sums);
 
+  last_stepped = sums.stepped;
   double *extra = sums.extra;
   for (int k = 0; k < 6; ++k) {
     extra[bond_virial + k] = sums.stress.bond[k];
@@ -170,16 +174,22 @@ void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, Ste
   };
   if (!batch_kernel) {
     for_each_listed([&](int i, int j, double *slot, int *touch) {
-      ContactInput c;
-      if (!gather_contact(i, j, slot, touch, commit, c)) return;
-      const typename M::StepResult r = M::step(pair_coeffs(type[i], type[j]).contact, c.old, c.kin, step_dt, step);
-      scatter_contact(c, r.state, r.forces, commit, sums, energy_of(r.forces));
+      if (!needs_kernel(i, j, slot, touch, commit)) return;
+      State old;
+      std::memcpy(&old, slot, sizeof(State));
+      double **x = atom->x, **v = atom->v, **omega = atom->omega;
+      double *radius = atom->radius;
+      const thmc::PairKinematics<double> kin{vec(x[i]), vec(x[j]), vec(v[i]), vec(v[j]), vec(omega[i]), vec(omega[j]),
+                                             radius[i], radius[j]};
+      const typename M::StepResult r = M::step(pair_coeffs(type[i], type[j]).contact, old, kin, step_dt, step);
+      scatter_contact({i, j, slot, touch}, r.state, r.forces, commit, sums, energy_of(r.forces));
     });
     return;
   }
-  // The same pairs in the same order, W at a time: pending[k] is the k-th queued pair of the batch.
+  // The same pairs in the same order, W at a time: pending[k] is the k-th queued pair of the batch
+  // (the batcher gathers the kinematics from the atom arrays; a state is read from its slot once).
   using Pairs = BatcherOf<M>;
-  ContactInput pending[Pairs::width];
+  ListedContact pending[Pairs::width];
   const thmc::ContactParameters<double> *queued_params = nullptr;
   Pairs batcher({atom->x[0], atom->v[0], atom->omega[0], atom->radius}, step_dt, step);
   const auto sink = [&](const typename Pairs::Contact &b, const State &next, const typename M::Forces &forces, bool) {
@@ -189,68 +199,67 @@ void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, Ste
     const thmc::ContactParameters<double> &params = pair_coeffs(type[i], type[j]).contact;
     if (batcher.pending() > 0 && &params != queued_params) batcher.flush(sink);  // one type pair per batch
     queued_params = &params;
+    if (!needs_kernel(i, j, slot, touch, commit)) return;
     const std::size_t k = batcher.pending();
-    if (!gather_contact(i, j, slot, touch, commit, pending[k])) return;
-    batcher.add(params, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), pending[k].old, k, sink);
+    pending[k] = {i, j, slot, touch};
+    State old;
+    std::memcpy(&old, slot, sizeof(State));
+    batcher.add(params, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), old, k, sink);
   });
   batcher.flush(sink);
 }
 
-bool PairThmc::gather_contact(int i, int j, double *slot, int *touch, bool commit, ContactInput &c) {
+bool PairThmc::needs_kernel(int i, int j, double *slot, int *touch, bool commit) {
+  // A pair with a bond (intact or broken) is stepped whatever its gap: the step gives the gap.
+  thmc::BondStatus status = thmc::BondStatus::none;
+  if (*touch != 0) std::memcpy(&status, reinterpret_cast<const char *>(slot) + bond_status_offset, sizeof status);
+  if (status != thmc::BondStatus::none) return true;
+  // The library's gap: "touching" agrees with the law's to the bit.
   double **x = atom->x;
   double *radius = atom->radius;
-  // The library's gap: "touching" agrees with the law's to the bit.
-  const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
-  c.touching = gap < 0.0;
-  if (!c.touching) {
-    // Listed but idle (inside the cutoff and skin, apart, unbonded): no force, and nothing to
-    // remember (the library resets the particle history too). A pair whose flag is 0 has an
-    // all-zero slot (fix neigh/history fills it so, this loop clears it so, bonds form with flag
-    // 1): idle without touching the slot. Otherwise only the bond status is read.
-    if (*touch == 0) return false;
-    thmc::BondStatus status;
-    std::memcpy(&status, reinterpret_cast<const char *>(slot) + bond_status_offset, sizeof status);
-    if (status == thmc::BondStatus::none) {
-      if (commit) {
-        *touch = 0;
-        static const State none{};
-        std::memcpy(slot, &none, sizeof(State));
-      }
-      return false;
-    }
+  if (thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]) < 0.0) return true;
+  // Listed but idle (inside the cutoff and skin, apart, unbonded): no force, and nothing to
+  // remember (the library resets the particle history too). A pair whose flag is 0 has an
+  // all-zero slot (fix neigh/history fills it so, this clears it so, bonds form with flag 1).
+  if (*touch != 0 && commit) {
+    *touch = 0;
+    static const State none{};
+    std::memcpy(slot, &none, sizeof(State));
   }
-  std::memcpy(&c.old, slot, sizeof(State));
-  if (c.old.bond_status == thmc::BondStatus::intact && gap > neighbor->skin)
+  return false;
+}
+
+void PairThmc::scatter_contact(const ListedContact &c, const State &next, const thmc::ContactForces<double> &forces,
+                               bool commit, StepSums &sums, const thmc::EnergyIncrements<double> *energy) {
+  const int i = c.i, j = c.j;
+  // The slot still holds the state before this step.
+  thmc::BondStatus before;
+  std::memcpy(&before, reinterpret_cast<const char *>(c.slot) + bond_status_offset, sizeof before);
+  const bool was_intact = before == thmc::BondStatus::intact;
+  if (was_intact && next.gap > neighbor->skin)
     error->one(FLERR, fmt::format("pair thmc: the gap {} of an intact bond (atoms {} {}) exceeds the neighbor "
                                   "skin {}; its state would be lost at the next reneighboring. Increase the "
                                   "skin (neighbor command)",
-                                  gap, atom->tag[i], atom->tag[j], neighbor->skin));
-  double **v = atom->v, **omega = atom->omega;
-  c.i = i;
-  c.j = j;
-  c.slot = slot;
-  c.touch = touch;
-  c.kin = {vec(x[i]), vec(x[j]), vec(v[i]), vec(v[j]), vec(omega[i]), vec(omega[j]), radius[i], radius[j]};
-  c.dx = x[j][0] - x[i][0];
-  c.dy = x[j][1] - x[i][1];
-  c.dz = x[j][2] - x[i][2];
-  return true;
-}
-
-void PairThmc::scatter_contact(const ContactInput &c, const State &next, const thmc::ContactForces<double> &forces,
-                               bool commit, StepSums &sums, const thmc::EnergyIncrements<double> *energy) {
-  const int i = c.i, j = c.j;
+                                  next.gap, atom->tag[i], atom->tag[j], neighbor->skin));
   if (commit) {
+    if (was_intact && next.bond_status != thmc::BondStatus::intact) {  // broke in this step (rare)
+      State old;
+      std::memcpy(&old, c.slot, sizeof(State));
+      sums.broken.add(thmc::bond_event<Model>(old, next));
+    }
     std::memcpy(c.slot, &next, sizeof(State));
     *c.touch = 1;
-    sums.broken.add(thmc::bond_event<Model>(c.old, next));
   }
+  double **x = atom->x;
+  const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+  const bool touching = next.gap < 0.0;  // the step's gap, the same expression as surface_gap
+  ++sums.stepped;
   // energy yes: the contact's stored energy (the pair's energy for thermo pe / compute pe/atom,
   // pvector), its dissipation in this step (cumulative in pvector, per atom for a thermal model).
   double stored = 0.0;
   if (energy) {
-    stored = Model::stored_energy(pair_coeffs(atom->type[i], atom->type[j]).contact, next, c.kin.radius_i,
-                                  c.kin.radius_j)
+    stored = Model::stored_energy(pair_coeffs(atom->type[i], atom->type[j]).contact, next, atom->radius[i],
+                                  atom->radius[j])
                  .total();
     const double term[energy_terms] = {energy->sliding,  energy->rolling,  energy->twisting,
                                        energy->damping,  energy->breakage, energy->stiffness_change};
@@ -269,13 +278,13 @@ void PairThmc::scatter_contact(const ContactInput &c, const State &next, const t
   f[j][0] -= F.x; f[j][1] -= F.y; f[j][2] -= F.z;
   torque[i][0] += forces.torque_i.x; torque[i][1] += forces.torque_i.y; torque[i][2] += forces.torque_i.z;
   torque[j][0] += forces.torque_j.x; torque[j][1] += forces.torque_j.y; torque[j][2] += forces.torque_j.z;
-  if (evflag) ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, stored, 0.0, F.x, F.y, F.z, -c.dx, -c.dy, -c.dz);
+  if (evflag) ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, stored, 0.0, F.x, F.y, F.z, -dx, -dy, -dz);
   if (vflag_atom) {
     // The pair virial of ev_tally_xyz, split into the bond force and the rest (the grain part),
     // half to each atom: (x_i - x_j)_a F_b for ab = xx yy zz xy xz yz.
     const thmc::Vec3<double> &B = forces.bond_force_i;
     const thmc::Vec3<double> G = F - B;
-    const double d[3] = {-c.dx, -c.dy, -c.dz};
+    const double d[3] = {-dx, -dy, -dz};
     const double part[2][3] = {{B.x, B.y, B.z}, {G.x, G.y, G.z}};
     for (int p = 0; p < 2; ++p) {
       const double *q = part[p];
@@ -291,9 +300,9 @@ void PairThmc::scatter_contact(const ContactInput &c, const State &next, const t
   // Outputs: counts and the bond / grain split of the contact virial (eq. 25).
   const bool bonded = Model::bonded(next);
   sums.extra[intact_bonds] += bonded ? 1.0 : 0.0;
-  sums.extra[particle_contacts] += c.touching ? 1.0 : 0.0;
-  sums.extra[total_coordination] += (c.touching || bonded) ? 1.0 : 0.0;
-  sums.stress.add(forces, {c.dx, c.dy, c.dz});
+  sums.extra[particle_contacts] += touching ? 1.0 : 0.0;
+  sums.extra[total_coordination] += (touching || bonded) ? 1.0 : 0.0;
+  if (sums.tally_virial) sums.stress.add(forces, {dx, dy, dz});
 }
 
 void PairThmc::fold_counters() {

@@ -148,6 +148,18 @@ class PairThmc : public Pair {
   /// contacts is not a listed pair.
   void read_states(const std::string &file);
 
+  // ---- the kernels alone on this rank's contacts (command thmc/replay; pair_thmc_replay.cpp) -----
+  struct ReplayTimes {
+    double contacts;  ///< contacts the loop would step now (touching or with a bond)
+    double batch_s;   ///< median seconds of one pass of the batch kernel over them
+    double scalar_s;  ///< the same for the scalar kernel
+  };
+  /// `passes` passes of each kernel over copies of the contacts' states, in the list's order,
+  /// gathering from the atom arrays and summing forces and torques into arrays of its own. Stops
+  /// LAMMPS unless they are the contacts the last evaluation stepped (so the atoms have not moved
+  /// since: replay right after a run).
+  ReplayTimes replay(int passes);
+
   struct TypePair {
     thmc::ContactParameters<double> contact{};  ///< particle and bond parts (contact.bond: formation, nu_b)
   };
@@ -212,24 +224,23 @@ class PairThmc : public Pair {
     double extra[extra_count] = {};
     thmc::BreakageCounts broken{};
     thmc::StressSums<double> stress{};
+    bool tally_virial = true;  // whether `stress` is summed in this evaluation
+    long long stepped = 0;     // contacts handed to the kernel
   };
-  /// One listed pair with something to compute: its slots, stored state and kinematics.
-  struct ContactInput {
+  long long last_stepped = 0;  // StepSums::stepped of the last evaluation (thmc/replay checks it)
+  /// A listed pair the kernel steps: its atoms and its slots in fix neigh/history.
+  struct ListedContact {
     int i, j;
-    double *slot;   // the pair's State in fix neigh/history
-    int *touch;     // its flag there
-    State old;
-    thmc::PairKinematics<double> kin;
-    double dx, dy, dz;  // x_j - x_i
-    bool touching;
+    double *slot;  // the pair's State
+    int *touch;    // its flag
   };
-  /// Reads pair (i, j): false for a pair that carries no force and has no bond (idle: its slot is
-  /// cleared when `commit`); true with `c` filled otherwise.
-  bool gather_contact(int i, int j, double *slot, int *touch, bool commit, ContactInput &c);
-  /// Stores the new state (when `commit`), adds forces, torques, the virial and the outputs.
-  /// `energy`: the step's increments (energy yes; nullptr otherwise).
-  void scatter_contact(const ContactInput &c, const State &next, const thmc::ContactForces<double> &forces, bool commit,
-                       StepSums &sums, const thmc::EnergyIncrements<double> *energy = nullptr);
+  /// Whether pair (i, j) needs the kernel: touching, or with a bond (intact or broken). An idle
+  /// pair's slot is cleared when `commit`.
+  bool needs_kernel(int i, int j, double *slot, int *touch, bool commit);
+  /// Stores the new state (when `commit`; the slot holds the old one until then), adds forces,
+  /// torques, the virial and the outputs. `energy`: the step's increments (energy yes; nullptr otherwise).
+  void scatter_contact(const ListedContact &c, const State &next, const thmc::ContactForces<double> &forces,
+                       bool commit, StepSums &sums, const thmc::EnergyIncrements<double> *energy = nullptr);
   /// The contact loop with law M (Model, or EnergyModel for energy yes).
   template <class M>
   void step_contacts(bool commit, double step_dt, std::int64_t step, StepSums &sums);

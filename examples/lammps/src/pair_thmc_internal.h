@@ -16,7 +16,7 @@
 namespace LAMMPS_NS {
 namespace pair_thmc_detail {
 
-// Where bond_status lies in a State (gather_contact reads it alone for idle pairs).
+// Where bond_status lies in a State (needs_kernel and scatter_contact read it alone).
 inline const std::ptrdiff_t bond_status_offset = [] {
   const PairThmc::State s{};
   return reinterpret_cast<const char *>(&s.bond_status) - reinterpret_cast<const char *>(&s);

@@ -5,6 +5,7 @@
 #include "fix_thmc_form.h"
 #include "lammpsplugin.h"
 #include "pair_thmc.h"
+#include "thmc_replay.h"
 #include "thmc_states.h"
 #include "version.h"
 
@@ -20,6 +21,7 @@ Compute *compute_thmc_energy_atom_creator(LAMMPS *lmp, int narg, char **arg) {
   return new ComputeThmcEnergyAtom(lmp, narg, arg);
 }
 Command *thmc_states_creator(LAMMPS *lmp) { return new ThmcStates(lmp); }
+Command *thmc_replay_creator(LAMMPS *lmp) { return new ThmcReplay(lmp); }
 }  // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
@@ -56,5 +58,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   plugin.name = "thmc/states";
   plugin.info = "writes and reads pair thmc's contact states as portable text";
   plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&thmc_states_creator);
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "thmc/replay";
+  plugin.info = "times the library's kernels on pair thmc's own contacts (a benchmark)";
+  plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(&thmc_replay_creator);
   (*register_plugin)(&plugin, lmp);
 }

@@ -9,6 +9,7 @@
 #include "modify.h"
 #include "pair_thmc.h"
 #include "input.h"
+#include "thmc_replay.h"
 #include "thmc_states.h"
 
 using namespace LAMMPS_NS;
@@ -23,6 +24,7 @@ Compute *compute_thmc_energy_atom_creator(LAMMPS *lmp, int narg, char **arg) {
   return new ComputeThmcEnergyAtom(lmp, narg, arg);
 }
 Command *thmc_states_creator(LAMMPS *lmp) { return new ThmcStates(lmp); }
+Command *thmc_replay_creator(LAMMPS *lmp) { return new ThmcReplay(lmp); }
 }  // namespace
 
 void thmc_register(LAMMPS *lmp) {
@@ -31,4 +33,5 @@ void thmc_register(LAMMPS *lmp) {
   (*lmp->modify->compute_map)["thmc/stress/atom"] = &compute_thmc_stress_atom_creator;
   (*lmp->modify->compute_map)["thmc/energy/atom"] = &compute_thmc_energy_atom_creator;
   (*lmp->input->command_map)["thmc/states"] = &thmc_states_creator;
+  (*lmp->input->command_map)["thmc/replay"] = &thmc_replay_creator;
 }

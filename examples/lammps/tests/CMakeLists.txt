@@ -238,6 +238,20 @@ states_refused(other_composition
 states_refused(missing_file "cannot read '[^']*no_such_states.txt': No such file or directory"
                -var write ${_runs}/states_written2.txt -var read ${_runs}/no_such_states.txt)
 
+# 2j. thmc/replay (a benchmark command) steps the contacts the last evaluation stepped: one for two
+#     touching grains; refused once the atoms have moved (here apart: none to step), and for 0 passes.
+set(_replay_deck ${CMAKE_CURRENT_SOURCE_DIR}/in.replay.lmp)
+add_test(NAME ${_t}replay_steps_the_last_contacts COMMAND ${_lmp} -in ${_replay_deck} -log none ${_lmp_args})
+set_tests_properties(${_t}replay_steps_the_last_contacts PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "thmc/replay: 1 contacts, 2 passes: batch [0-9.]+ ns, scalar [0-9.]+ ns per contact"
+                     FAIL_REGULAR_EXPRESSION "ERROR")
+add_test(NAME ${_t}replay_refuses_moved_atoms COMMAND ${_lmp} -in ${_replay_deck} -log none -var move 0.003 ${_lmp_args})
+set_tests_properties(${_t}replay_refuses_moved_atoms PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR on proc 0: thmc/replay: 0 contacts to step now, the last evaluation stepped 1")
+add_test(NAME ${_t}replay_refuses_no_passes COMMAND ${_lmp} -in ${_replay_deck} -log none -var passes 0 ${_lmp_args})
+set_tests_properties(${_t}replay_refuses_no_passes PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: thmc/replay: N = 0 passes: give at least 1")
+
 # 2h. A pair_coeff value is read and checked by the library (thmc::set_parameter): a value with a
 #     unit typed after it, and one beyond its unit's physical range (docs/physics.md 17), refused.
 function(refused_coefficient tag coefficient regex)
