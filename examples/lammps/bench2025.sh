@@ -19,10 +19,12 @@
 #   ns/c/step  force s x ranks / (contacts x steps): core time per force-carrying contact and step
 #   loop s     wall time of the timed run; speed-up = loop s on 1 rank / on 2 ranks
 #   B/contact  (peak RSS of the run - peak RSS of the same packing with pair_style zero) / contacts, 1 rank
-# Row thmc is pair thmc's default kernel (batch: thmc::batch::PairBatcher), thmc_scalar its pair-by-pair
-# kernel. The rows thmc_idle and granular_idle are pair thmc and pair granular on a packing where every listed
-# pair is apart and unbonded: their ns/c/step is per idle listed pair (what each listed-but-idle pair
-# of the other rows costs).
+# Row thmc is pair thmc's default kernel (batch: thmc::batch::PairBatcher), thmc_scalar its
+# pair-by-pair kernel, thmc_float the default kernel with storage float (the history packed:
+# thmc/compact.hpp). The rows thmc_idle and granular_idle are pair thmc and pair granular on a
+# packing where every listed pair is apart and unbonded: their ns/c/step is per idle listed pair
+# (what each listed-but-idle pair of the other rows costs). Then the kernels alone on pair thmc's
+# own contacts (thmc/replay) against pair thmc.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -64,14 +66,15 @@ awk -v pairs="$work/bench.pairs" '
 echo "sample: $(awk '/ atoms$/ {print $1; exit}' "$work/bench.data") grains, $bonds bonds (thmc and bpm), $overlapping overlapping pairs, $contacts force-carrying contacts; $steps steps, $repeats repeats"
 
 # 2. The timed runs, interleaved: repeat r runs every case once.
-cases="thmc thmc_scalar bpm granular idle granular_idle"
-run_case() {  # CASE NP REPEAT (case thmc_scalar: style thmc, kernel scalar)
-  local style=${1%_scalar} kernel=batch np=$2 r=$3 log="$work/log.$1.$2.$3"
-  [ "$1" = thmc_scalar ] && kernel=scalar
+cases="thmc thmc_scalar thmc_float bpm granular idle granular_idle"
+run_case() {  # CASE NP REPEAT (thmc_scalar: style thmc, kernel scalar; thmc_float: style thmc, storage float)
+  local style=$1 kernel=batch storage=double np=$2 r=$3 log="$work/log.$1.$2.$3"
+  case $1 in
+    thmc_scalar) style=thmc kernel=scalar ;;
+    thmc_float) style=thmc storage=float ;;
+  esac
   local cmd=("$lmp" -in "$deck" -log "$log" -screen none -var plugin "$plugin" -var n "$cells" -var steps "$steps"
-             -var style "$style" -var kernel "$kernel" -var sample "$work/bench")
-  # after pair thmc's timed run on 1 rank: the kernels alone on its contacts (command thmc/replay)
-  [ "$1" = thmc ] && [ "$np" -eq 1 ] && cmd+=(-var replay 5)
+             -var style "$style" -var kernel "$kernel" -var storage "$storage" -var sample "$work/bench")
   if [ "$np" -eq 1 ]; then /usr/bin/time -f "%M" -o "$log.rss" "${cmd[@]}"; else mpirun -np "$np" "${cmd[@]}"; fi
 }
 for r in $(seq 1 "$repeats"); do
@@ -80,6 +83,10 @@ for r in $(seq 1 "$repeats"); do
   done
   /usr/bin/time -f "%M" -o "$work/log.zero.1.$r.rss" "$lmp" -in "$deck" -log "$work/log.zero.1.$r" -screen none \
     -var plugin "$plugin" -var n "$cells" -var steps "$steps" -var style zero
+  # pair thmc's timed run, then the kernels alone on its contacts (thmc/replay; a run of its own, as
+  # the replay's copies of the states would count in the memory of the runs above)
+  "$lmp" -in "$deck" -log "$work/log.replay.$r" -screen none -var plugin "$plugin" -var n "$cells" \
+    -var steps "$steps" -var replay 5
 done
 
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
@@ -118,15 +125,15 @@ for style in $cases; do
   done
 done
 
-# 3. The kernels alone on pair thmc's contacts (thmc/replay after its 1-rank runs: the contacts of
-# the last step, in the list's order, states copied into one array; medians of 5 passes, then the
-# median over the repeats), against the pair's own time per contact in the same runs.
+# 3. The kernels alone on pair thmc's contacts (thmc/replay after a timed run of pair thmc, kernel
+# batch, 1 rank: the contacts of its last step, in the list's order, states copied into one array;
+# medians of 5 passes, then the median over the repeats), against that run's own time per contact.
 replay() { awk -v k="$1" '/^thmc\/replay:/ {for (f = 1; f <= NF; f++) if ($f == k) v = $(f + 1)} END {print v}' "$2"; }
-rb=$(for r in $(seq 1 "$repeats"); do replay batch "$work/log.thmc.1.$r"; done | median)
-rs=$(for r in $(seq 1 "$repeats"); do replay scalar "$work/log.thmc.1.$r"; done | median)
-pb=$(for r in $(seq 1 "$repeats"); do force_time "$work/log.thmc.1.$r"; done | median)
+rb=$(for r in $(seq 1 "$repeats"); do replay batch "$work/log.replay.$r"; done | median)
+rs=$(for r in $(seq 1 "$repeats"); do replay scalar "$work/log.replay.$r"; done | median)
+pb=$(for r in $(seq 1 "$repeats"); do force_time "$work/log.replay.$r"; done | median)
 ps=$(for r in $(seq 1 "$repeats"); do force_time "$work/log.thmc_scalar.1.$r"; done | median)
 awk -v rb="$rb" -v rs="$rs" -v pb="$pb" -v ps="$ps" -v c="$contacts" -v s="$steps" 'BEGIN {
   nb = pb / (c * s) * 1e9; ns = ps / (c * s) * 1e9
   printf "\nkernel alone (thmc/replay, 1 rank): batch %.1f ns, scalar %.1f ns per contact\n", rb, rs
-  printf "pair thmc / kernel alone: batch %.1f / %.1f = %.2f, scalar %.1f / %.1f = %.2f\n", nb, rb, nb / rb, ns, rs, ns / rs }'
+  printf "pair thmc / kernel alone: batch %.1f / %.1f = %.2f, scalar (its own runs) %.1f / %.1f = %.2f\n", nb, rb, nb / rb, ns, rs, ns / rs }'

@@ -13,6 +13,7 @@
 #include "thmc/describe.hpp"
 #include "thmc/keys.hpp"
 #include "thmc/state_text.hpp"
+#include "thmc/compact.hpp"
 #include "thmc/contact/timestep.hpp"
 #include "thmc/bond.hpp"
 #include "thmc/compositions.hpp"

@@ -56,8 +56,8 @@ class FixNeighHistoryThmc : public FixNeighHistory {
     std::memcpy(&stored, buf + sizeof record_tag, sizeof stored);
     if (stored != dnum)
       error->all(FLERR, where() + "per-contact history (fix neigh/history) of " + std::to_string(stored) +
-                            " values per contact, this build stores " + std::to_string(dnum) +
-                            " (the size of its contact state): it cannot be read");
+                            " values per contact, this pair stores " + std::to_string(dnum) +
+                            " (its contact state with its storage setting): it cannot be read");
   }
   /// Before the base reads atom i's partners: the record must hold npartner * (1 + dnum) values.
   void unpack_restart(int i, int nth) override {
@@ -73,6 +73,8 @@ class FixNeighHistoryThmc : public FixNeighHistory {
   }
   /// The pair style changed the history in the neighbor list (the per-atom copy is stale).
   void changed() { saved = false; }
+  /// Doubles of history per contact (pair thmc's slot: its State, or its compact record).
+  int values_per_contact() const { return dnum; }
 
  private:
   // "pair thmc: restart file 'NAME': " (the name as pair thmc's read_restart saw it)

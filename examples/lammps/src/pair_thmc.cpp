@@ -85,11 +85,15 @@ void PairThmc::allocate() {
 // The state seen from the other sphere: the library's descriptors say which fields flip.
 PairThmc::State PairThmc::swapped(const State &s) { return thmc::mirrored(s); }
 
-void PairThmc::transfer_history(double *source, double *target) {
-  State s;
-  std::memcpy(&s, source, sizeof(State));
-  const State t = swapped(s);
-  std::memcpy(target, &t, sizeof(State));
+void PairThmc::transfer_history(double *source, double *target) { store_state(target, swapped(load_state(source))); }
+
+PairThmc::State PairThmc::load_state(const double *slot) const {
+  return compact_storage ? Slot<true>::load(slot) : Slot<false>::load(slot);
+}
+
+void PairThmc::store_state(double *slot, const State &s) const {
+  if (compact_storage) Slot<true>::store(slot, s);
+  else Slot<false>::store(slot, s);
 }
 
 // ---- force computation ---------------------------------------------------------------------------
@@ -125,8 +129,13 @@ void PairThmc::compute(int eflag, int vflag) {
   // The bond / grain virial (compute pair thmc 14-25) on the steps LAMMPS tallies energy or virial:
   // those on which compute pair (an energy compute) or a pressure is evaluated; 0 on the others.
   sums.tally_virial = eflag_global || vflag_global;
-  if (energy_on) step_contacts<EnergyModel>(commit, step_dt, step, sums);
-  else step_contacts<Model>(commit, step_dt, step, sums);
+  if (compact_storage) {
+    if (energy_on) step_contacts<EnergyModel, true>(commit, step_dt, step, sums);
+    else step_contacts<Model, true>(commit, step_dt, step, sums);
+  } else {
+    if (energy_on) step_contacts<EnergyModel, false>(commit, step_dt, step, sums);
+    else step_contacts<Model, false>(commit, step_dt, step, sums);
+  }
 
   last_stepped = sums.stepped;
   double *extra = sums.extra;
@@ -151,7 +160,7 @@ void PairThmc::compute(int eflag, int vflag) {
   for (int k = 0; k < extra_count; ++k) pvector[k] = extra[k];
 }
 
-template <class M>
+template <class M, bool Compact>
 void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, StepSums &sums) {
   int *type = atom->type;
   const int inum = list->inum;
@@ -164,25 +173,25 @@ void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, Ste
     return nullptr;
   };
   // Every listed pair (i, j) in the list's order, with its history slot and flag.
+  const int stride = Compact ? compact_doubles() : state_doubles;
   const auto for_each_listed = [&](auto &&f) {
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
       const int *jlist = firstneigh[i];
       for (int jj = 0; jj < numneigh[i]; jj++)
-        f(i, jlist[jj] & NEIGHMASK, &firstvalue[i][state_doubles * jj], &firsttouch[i][jj]);
+        f(i, jlist[jj] & NEIGHMASK, &firstvalue[i][stride * jj], &firsttouch[i][jj]);
     }
   };
   if (!batch_kernel) {
     for_each_listed([&](int i, int j, double *slot, int *touch) {
-      if (!needs_kernel(i, j, slot, touch, commit)) return;
-      State old;
-      std::memcpy(&old, slot, sizeof(State));
+      if (!needs_kernel<Compact>(i, j, slot, touch, commit)) return;
+      const State old = Slot<Compact>::load(slot);
       double **x = atom->x, **v = atom->v, **omega = atom->omega;
       double *radius = atom->radius;
       const thmc::PairKinematics<double> kin{vec(x[i]), vec(x[j]), vec(v[i]), vec(v[j]), vec(omega[i]), vec(omega[j]),
                                              radius[i], radius[j]};
       const typename M::StepResult r = M::step(pair_coeffs(type[i], type[j]).contact, old, kin, step_dt, step);
-      scatter_contact({i, j, slot, touch}, r.state, r.forces, commit, sums, energy_of(r.forces));
+      scatter_contact<Compact>({i, j, slot, touch}, r.state, r.forces, commit, sums, energy_of(r.forces));
     });
     return;
   }
@@ -193,27 +202,25 @@ void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, Ste
   const thmc::ContactParameters<double> *queued_params = nullptr;
   Pairs batcher({atom->x[0], atom->v[0], atom->omega[0], atom->radius}, step_dt, step);
   const auto sink = [&](const typename Pairs::Contact &b, const State &next, const typename M::Forces &forces, bool) {
-    scatter_contact(pending[b.tag], next, forces, commit, sums, energy_of(forces));
+    scatter_contact<Compact>(pending[b.tag], next, forces, commit, sums, energy_of(forces));
   };
   for_each_listed([&](int i, int j, double *slot, int *touch) {
     const thmc::ContactParameters<double> &params = pair_coeffs(type[i], type[j]).contact;
     if (batcher.pending() > 0 && &params != queued_params) batcher.flush(sink);  // one type pair per batch
     queued_params = &params;
-    if (!needs_kernel(i, j, slot, touch, commit)) return;
+    if (!needs_kernel<Compact>(i, j, slot, touch, commit)) return;
     const std::size_t k = batcher.pending();
     pending[k] = {i, j, slot, touch};
-    State old;
-    std::memcpy(&old, slot, sizeof(State));
+    const State old = Slot<Compact>::load(slot);
     batcher.add(params, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), old, k, sink);
   });
   batcher.flush(sink);
 }
 
+template <bool Compact>
 bool PairThmc::needs_kernel(int i, int j, double *slot, int *touch, bool commit) {
   // A pair with a bond (intact or broken) is stepped whatever its gap: the step gives the gap.
-  thmc::BondStatus status = thmc::BondStatus::none;
-  if (*touch != 0) std::memcpy(&status, reinterpret_cast<const char *>(slot) + bond_status_offset, sizeof status);
-  if (status != thmc::BondStatus::none) return true;
+  if (*touch != 0 && Slot<Compact>::status(slot) != thmc::BondStatus::none) return true;
   // The library's gap: "touching" agrees with the law's to the bit.
   double **x = atom->x;
   double *radius = atom->radius;
@@ -223,31 +230,26 @@ bool PairThmc::needs_kernel(int i, int j, double *slot, int *touch, bool commit)
   // all-zero slot (fix neigh/history fills it so, this clears it so, bonds form with flag 1).
   if (*touch != 0 && commit) {
     *touch = 0;
-    static const State none{};
-    std::memcpy(slot, &none, sizeof(State));
+    Slot<Compact>::clear(slot);
   }
   return false;
 }
 
+template <bool Compact>
 void PairThmc::scatter_contact(const ListedContact &c, const State &next, const thmc::ContactForces<double> &forces,
                                bool commit, StepSums &sums, const thmc::EnergyIncrements<double> *energy) {
   const int i = c.i, j = c.j;
   // The slot still holds the state before this step.
-  thmc::BondStatus before;
-  std::memcpy(&before, reinterpret_cast<const char *>(c.slot) + bond_status_offset, sizeof before);
-  const bool was_intact = before == thmc::BondStatus::intact;
+  const bool was_intact = Slot<Compact>::status(c.slot) == thmc::BondStatus::intact;
   if (was_intact && next.gap > neighbor->skin)
     error->one(FLERR, fmt::format("pair thmc: the gap {} of an intact bond (atoms {} {}) exceeds the neighbor "
                                   "skin {}; its state would be lost at the next reneighboring. Increase the "
                                   "skin (neighbor command)",
                                   next.gap, atom->tag[i], atom->tag[j], neighbor->skin));
   if (commit) {
-    if (was_intact && next.bond_status != thmc::BondStatus::intact) {  // broke in this step (rare)
-      State old;
-      std::memcpy(&old, c.slot, sizeof(State));
-      sums.broken.add(thmc::bond_event<Model>(old, next));
-    }
-    std::memcpy(c.slot, &next, sizeof(State));
+    if (was_intact && next.bond_status != thmc::BondStatus::intact)  // broke in this step (rare)
+      sums.broken.add(thmc::bond_event<Model>(Slot<Compact>::load(c.slot), next));
+    Slot<Compact>::store(c.slot, next);
     *c.touch = 1;
   }
   double **x = atom->x;

@@ -1,12 +1,13 @@
 // pair_style thmc: the thmc bonded contact law (thmc::ContactModel) as a LAMMPS pair style.
 //
 // The adapter only moves data: positions, velocities, spins and radii in; forces and torques out;
-// the library's per-contact State kept, byte for byte, in fix neigh/history's per-pair slots (as
-// pair gran/hooke/history keeps its shear history). All physics is in the thmc headers.
+// the library's per-contact State kept, byte for byte (or packed by the library: storage float),
+// in fix neigh/history's per-pair slots (as pair gran/hooke/history keeps its shear history). All
+// physics is in the thmc headers.
 //
 //   pair_style thmc [environment T P w | environment/atom] [update N] [kernel batch | scalar]
 //                   [normalisation published | exact | geometric] [energy no | yes]
-//                   [size_effect constant alpha_s | weibull m]
+//                   [size_effect constant alpha_s | weibull m] [storage double | float]
 //   pair_coeff I J [keyword value ...]     (named material parameters, library defaults otherwise)
 //   fix ID group thmc/form [saturation S] [at N]   (bonds form: fix_thmc_form.h)
 //   compute ID group thmc/stress/atom      (per-atom bond and grain virial: compute_thmc_stress_atom.h)
@@ -26,6 +27,7 @@
 #include "thmc_lammps_compat.h"
 #include <thmc/batch.hpp>
 #include <thmc/bond.hpp>
+#include <thmc/compact.hpp>
 #include <thmc/compositions.hpp>
 #include <thmc/host.hpp>
 #include <thmc/hydrate/caveats.hpp>
@@ -40,6 +42,9 @@ class PairThmc : public Pair {
   using State = Model::State;
   static_assert(sizeof(State) % sizeof(double) == 0, "pair thmc stores the State in double slots");
   static constexpr int state_doubles = static_cast<int>(sizeof(State) / sizeof(double));
+  /// `storage float`: each contact's State packed (thmc/compact.hpp: reals as floats but the gap)
+  /// into fewer doubles of history.
+  using CompactState = thmc::CompactState<State>;
   /// `kernel batch` (the default): the contact loop's pairs W at a time through the batched law,
   /// over LAMMPS's interleaved x, v, omega arrays; same pairs, same order, same results.
   template <class M>
@@ -136,6 +141,14 @@ class PairThmc : public Pair {
   /// The state of contact (i, j) seen from i (thmc convention), for tests and single().
   static State swapped(const State &s);
 
+  // ---- a contact's history slot (fix neigh/history): its State, byte for byte or packed ---------
+  /// Doubles of history per contact: state_doubles, or fewer with `storage float`.
+  int slot_doubles() const { return compact_storage ? compact_doubles() : state_doubles; }
+  static int compact_doubles() { return static_cast<int>(CompactState::bytes() / sizeof(double)); }
+  State load_state(const double *slot) const;
+  void store_state(double *slot, const State &s) const;
+  bool compact() const { return compact_storage; }
+
   /// The file read_restart took this pair's settings from (empty otherwise), for messages.
   std::string restart_file;
 
@@ -187,6 +200,7 @@ class PairThmc : public Pair {
   double **split_vatom = nullptr;          // per-atom bond / grain virial (atom_virial_split)
   int split_vatom_rows = 0;
   bool energy_on = false;                  // energy no | yes (pair_style keyword; restart settings)
+  bool compact_storage = false;            // storage double | float (pair_style keyword; restart settings)
   double **energy_atom = nullptr;          // per-atom energy (atom_energy)
   int energy_atom_rows = 0;
   // cumulative dissipation (energy yes): base (identical on all ranks, restart) + delta (this rank)
@@ -236,13 +250,15 @@ class PairThmc : public Pair {
   };
   /// Whether pair (i, j) needs the kernel: touching, or with a bond (intact or broken). An idle
   /// pair's slot is cleared when `commit`.
+  template <bool Compact>
   bool needs_kernel(int i, int j, double *slot, int *touch, bool commit);
   /// Stores the new state (when `commit`; the slot holds the old one until then), adds forces,
   /// torques, the virial and the outputs. `energy`: the step's increments (energy yes; nullptr otherwise).
+  template <bool Compact>
   void scatter_contact(const ListedContact &c, const State &next, const thmc::ContactForces<double> &forces,
                        bool commit, StepSums &sums, const thmc::EnergyIncrements<double> *energy = nullptr);
   /// The contact loop with law M (Model, or EnergyModel for energy yes).
-  template <class M>
+  template <class M, bool Compact>
   void step_contacts(bool commit, double step_dt, std::int64_t step, StepSums &sums);
 };
 

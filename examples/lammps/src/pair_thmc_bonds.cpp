@@ -100,9 +100,8 @@ long long PairThmc::form_bonds(int groupbit) {
   double formed = 0.0;
   for_each_listed_pair(list, [&](int i, int j, int jj) {
     if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
-    double *slot = &fix_history->firstvalue[i][state_doubles * jj];
-    State s;
-    std::memcpy(&s, slot, sizeof(State));
+    double *slot = &fix_history->firstvalue[i][slot_doubles() * jj];
+    State s = load_state(slot);
     if (s.bond_status != thmc::BondStatus::none) return;  // intact stays, broken does not re-form
     const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
     const TypePair &c = pair_coeffs(type[i], type[j]);
@@ -119,7 +118,7 @@ long long PairThmc::form_bonds(int groupbit) {
     } catch (const std::exception &e) {
       error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
     }
-    std::memcpy(slot, &s, sizeof(State));
+    store_state(slot, s);
     fix_history->firstflag[i][jj] = 1;
     formed += 1.0;
   });
@@ -179,14 +178,13 @@ void PairThmc::update_bonds() {
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      double *slot = &fix_history->firstvalue[i][state_doubles * jj];
-      State s;
-      std::memcpy(&s, slot, sizeof(State));
+      double *slot = &fix_history->firstvalue[i][slot_doubles() * jj];
+      State s = load_state(slot);
       if (s.bond_status != thmc::BondStatus::intact) continue;
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       s = Model::update_environment(s, environment_per_atom ? hydrate(pair_environment(i, j, global))
                                                             : global_hydrate);
-      std::memcpy(slot, &s, sizeof(State));
+      store_state(slot, s);
     }
   }
   report_caveats();
@@ -218,7 +216,7 @@ int PairThmc::find_history(int i, int j, State &state) {
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++)
       if ((jlist[jj] & NEIGHMASK) == j) {
-        std::memcpy(&state, &fix_history->firstvalue[i][state_doubles * jj], sizeof(State));
+        state = load_state(&fix_history->firstvalue[i][slot_doubles() * jj]);
         return 1;
       }
   }
@@ -226,9 +224,7 @@ int PairThmc::find_history(int i, int j, State &state) {
     const int *ilist = list->firstneigh[j];
     for (int jj = 0; jj < list->numneigh[j]; jj++)
       if ((ilist[jj] & NEIGHMASK) == i) {
-        State s;
-        std::memcpy(&s, &fix_history->firstvalue[j][state_doubles * jj], sizeof(State));
-        state = swapped(s);
+        state = swapped(load_state(&fix_history->firstvalue[j][slot_doubles() * jj]));
         return 1;
       }
   }

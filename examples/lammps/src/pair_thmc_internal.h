@@ -3,6 +3,7 @@
 #define LMP_PAIR_THMC_INTERNAL_H
 
 #include <cstddef>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,38 @@ inline const std::ptrdiff_t bond_status_offset = [] {
   const PairThmc::State s{};
   return reinterpret_cast<const char *>(&s.bond_status) - reinterpret_cast<const char *>(&s);
 }();
+// The same in a compact record (storage float).
+inline const std::ptrdiff_t compact_status_offset = PairThmc::CompactState::offset("bond_status");
+
+// A State in its history slot: byte for byte (storage double) or packed (storage float).
+template <bool Compact>
+struct Slot {
+  using State = PairThmc::State;
+  static State load(const double *slot) {
+    if constexpr (Compact) {
+      return PairThmc::CompactState::unpack(slot);
+    } else {
+      State s;
+      std::memcpy(&s, slot, sizeof(State));
+      return s;
+    }
+  }
+  static void store(double *slot, const State &s) {
+    if constexpr (Compact) PairThmc::CompactState::pack(s, slot);
+    else std::memcpy(slot, &s, sizeof(State));
+  }
+  /// The bond status alone.
+  static thmc::BondStatus status(const double *slot) {
+    const std::ptrdiff_t at = Compact ? compact_status_offset : bond_status_offset;
+    thmc::BondStatus b;
+    std::memcpy(&b, reinterpret_cast<const char *>(slot) + at, sizeof b);
+    return b;
+  }
+  /// Empties a slot (a zero record holds State{}).
+  static void clear(double *slot) {
+    std::memset(slot, 0, Compact ? PairThmc::CompactState::bytes() : sizeof(State));
+  }
+};
 
 inline thmc::Vec3<double> vec(const double *a) { return {a[0], a[1], a[2]}; }
 
@@ -57,7 +90,7 @@ inline int normalisation_index(thmc::Normalisation n) {
 
 
 /// Every pair (i, j) of this rank's neighbor list, in the list's order: f(i, j, jj), jj the index
-/// of j among i's neighbors (the pair's history is fix neigh/history's firstvalue[i][state_doubles
+/// of j among i's neighbors (the pair's history is fix neigh/history's firstvalue[i][slot_doubles()
 /// * jj], its flag firstflag[i][jj]).
 template <class F>
 void for_each_listed_pair(const NeighList *list, F &&f) {

@@ -37,9 +37,7 @@ PairThmc::ReplayTimes PairThmc::replay(int repeats) {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
   for_each_listed_pair(list, [&](int i, int j, int jj) {
-    const double *slot = &fix_history->firstvalue[i][state_doubles * jj];
-    State s;
-    std::memcpy(&s, slot, sizeof(State));
+    const State s = load_state(&fix_history->firstvalue[i][slot_doubles() * jj]);
     const bool touching = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]) < 0.0;
     if (!touching && (fix_history->firstflag[i][jj] == 0 || s.bond_status == thmc::BondStatus::none)) return;
     before.push_back(s);

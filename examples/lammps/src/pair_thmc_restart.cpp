@@ -41,24 +41,28 @@ using namespace LAMMPS_NS::pair_thmc_detail;
 //   int feature bits (thmc::feature), int doubles of State per contact, uint64 State layout
 //   (thmc::state_layout_fingerprint, the library's, as the reference DEM's checkpoints), int
 //   pair_coeff parameters per type pair, uint64 FNV-1a 64 of their names.
-// The settings follow (record format 5): int environment/atom, the three environment texts (int
+// The settings follow (record format 6): int environment/atom, the three environment texts (int
 // length, chars), int update N, int normalisation (0 published, 1 exact, 2 geometric), double[8]
 // broken-bond counters, int energy (0 no, 1 yes), double[6] cumulative dissipation (the
 // EnergyIncrements terms), the size effect field by field as thmc::SizeEffect describes it (an
-// enum as an int, a real as a double: int kind, double alpha, m, v_ref). Format 4 (before the size_effect keyword) is read with the paper's constant alpha_s;
+// enum as an int, a real as a double: int kind, double alpha, m, v_ref), int storage (0 double, 1
+// float: then the doubles per contact and the layout are thmc::CompactState's). Format 5 (before
+// the storage keyword) is read with storage double; format 4 (before the size_effect keyword) is read with the paper's constant alpha_s;
 // format 3 (before the energy budget) also with energy no and zero dissipation; formats 1 and 2 (before the library's fingerprint and the bond part's own
 // parameters) are refused with their format and thmc version named.
 
 namespace {
 
 constexpr char layout_tag[8] = {'T', 'H', 'M', 'C', 'P', 'A', 'I', 'R'};
-constexpr int layout_format = 5;
+constexpr int layout_format = 6;
 constexpr int oldest_readable_format = 3;  // read without the energy fields
 constexpr int library_version = THMC_VERSION_MAJOR * 10000 + THMC_VERSION_MINOR * 100 + THMC_VERSION_PATCH;
 constexpr int broken_counters = 8;  // double[8] in the settings record
 static_assert(thmc::BreakageCounts::modes == broken_counters, "pair thmc: the restart settings hold 8 counters");
 
 std::uint64_t state_layout() { return thmc::state_layout_fingerprint<PairThmc::State>(); }
+// The layout of the records of `storage float` (thmc::CompactState).
+std::uint64_t compact_layout() { return PairThmc::CompactState::fingerprint(); }
 
 int feature_bits() {
   using M = PairThmc::Model;
@@ -92,13 +96,20 @@ struct LayoutRecord {
   std::uint64_t coeff_names;
 };
 
+// The storage a record's contact-state size and layout describe: 0 double, 1 float, -1 neither.
+int record_storage(const LayoutRecord &r) {
+  if (r.state_doubles == PairThmc::state_doubles && r.state_layout == state_layout()) return 0;
+  if (r.state_doubles == PairThmc::compact_doubles() && r.state_layout == compact_layout()) return 1;
+  return -1;
+}
+
 }  // namespace
 
 void PairThmc::write_restart_settings(FILE *fp) {
   fwrite(layout_tag, 1, sizeof layout_tag, fp);
-  const int head[4] = {layout_format, library_version, feature_bits(), state_doubles};
+  const int head[4] = {layout_format, library_version, feature_bits(), slot_doubles()};
   fwrite(head, sizeof(int), 4, fp);
-  const std::uint64_t layout = state_layout();
+  const std::uint64_t layout = compact_storage ? compact_layout() : state_layout();
   fwrite(&layout, sizeof layout, 1, fp);
   const int coeffs = static_cast<int>(coeffs_table().size());
   fwrite(&coeffs, sizeof(int), 1, fp);
@@ -128,6 +139,8 @@ void PairThmc::write_restart_settings(FILE *fp) {
       fwrite(&x, sizeof(double), 1, fp);
     }
   });
+  const int storage = compact_storage ? 1 : 0;
+  fwrite(&storage, sizeof(int), 1, fp);
 }
 
 // Refuses (on every rank) a layout record that this build cannot continue, naming what differs.
@@ -146,15 +159,19 @@ static void check_layout(Error *error, const LayoutRecord &r, const std::string 
     error->all(FLERR, where + fmt::format("layout record of format {}, this build reads {}", r.format, layout_format));
   const std::string writer = fmt::format("thmc {}, features {}, {} doubles of contact state", version_text(r.version),
                                          feature_text(r.features), r.state_doubles);
-  const std::string reader = fmt::format("thmc {}, features {}, {} doubles", version_text(library_version),
-                                         feature_text(feature_bits()), static_cast<int>(PairThmc::state_doubles));
-  if (r.features != feature_bits() || r.state_doubles != PairThmc::state_doubles)
+  const std::string reader = fmt::format("thmc {}, features {}, {} doubles (storage double) or {} (storage float)",
+                                         version_text(library_version), feature_text(feature_bits()),
+                                         static_cast<int>(PairThmc::state_doubles), PairThmc::compact_doubles());
+  const bool compact = r.state_doubles == PairThmc::compact_doubles();
+  if (r.features != feature_bits() || (r.state_doubles != PairThmc::state_doubles && !compact))
     error->all(FLERR, where + fmt::format("written with {}; this build has {}: its per-contact states cannot be read",
                                           writer, reader));
-  if (r.state_layout != state_layout())
+  if (record_storage(r) < 0) {
+    const std::uint64_t mine = compact ? compact_layout() : state_layout();
     error->all(FLERR, where + fmt::format("contact-state layout {:#x} ({}) differs from this build's {:#x} ({}): "
                                           "fields added, renamed or moved",
-                                          r.state_layout, writer, state_layout(), reader));
+                                          r.state_layout, writer, mine, reader));
+  }
   if (r.coeffs != static_cast<int>(coeffs_table().size()) || r.coeff_names != coeff_names())
     error->all(FLERR, where + fmt::format("{} pair_coeff parameters per type pair (names {:#x}, thmc {}), this "
                                           "build {} (names {:#x}, thmc {})",
@@ -170,6 +187,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
   int bad_length = 0;
   int reading = 0;
   int energy = 0;
+  int storage = 0;  // double: what files before format 6 had
   thmc::SizeEffect<double> effect{};  // the paper's constant: what files before format 5 had
   int effect_code[2] = {0, 0};  // {a code out of range was read, that code}
   if (comm->me == 0) {
@@ -221,6 +239,7 @@ void PairThmc::read_restart_settings(FILE *fp) {
           }
         });
       }
+      if (record.format >= 6) utils::sfread(FLERR, &storage, sizeof(int), 1, fp, nullptr, error);
     }
   }
   MPI_Bcast(&bad_length, 1, MPI_INT, 0, world);
@@ -237,6 +256,12 @@ void PairThmc::read_restart_settings(FILE *fp) {
   MPI_Bcast(base_energy, energy_terms, MPI_DOUBLE, 0, world);
   MPI_Bcast(&effect, static_cast<int>(sizeof effect), MPI_BYTE, 0, world);  // plain data, one layout
   MPI_Bcast(effect_code, 2, MPI_INT, 0, world);
+  MPI_Bcast(&storage, 1, MPI_INT, 0, world);
+  if (storage != record_storage(record))
+    error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: storage {} (0 double, 1 float) with {} "
+                                  "doubles of contact state",
+                                  restart_file, storage, record.state_doubles));
+  compact_storage = storage == 1;
   if (effect_code[0])
     error->all(FLERR, fmt::format("pair thmc: restart file '{}': corrupt: size effect kind {} (must be {})",
                                   restart_file, effect_code[1], thmc::enum_names<thmc::SizeEffectKind>()));

@@ -96,6 +96,9 @@ void PairThmc::settings(int narg, char **arg) {
     } else if (strcmp(arg[iarg], "energy") == 0) {
       energy_on = choice("energy", "yes", "no");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "storage") == 0) {
+      compact_storage = !choice("storage", "double", "float");
+      iarg += 2;
     } else {
       error->all(FLERR, std::string("pair_style thmc: unknown keyword ") + arg[iarg]);
     }
@@ -164,7 +167,7 @@ void PairThmc::init_style() {
 
   if (fix_history == nullptr) {
     const std::string cmd =
-        fmt::format("NEIGH_HISTORY_THMC{} all NEIGH_HISTORY/THMC {}", instance_me, static_cast<int>(state_doubles));
+        fmt::format("NEIGH_HISTORY_THMC{} all NEIGH_HISTORY/THMC {}", instance_me, slot_doubles());
     fix_history = static_cast<FixNeighHistoryThmc *>(
         modify->replace_fix("NEIGH_HISTORY_THMC_DUMMY" + std::to_string(instance_me), cmd, 1));
     fix_history->pair = this;
@@ -174,6 +177,12 @@ void PairThmc::init_style() {
   if (history == nullptr) error->all(FLERR, "pair thmc: its fix neigh/history is missing");
   fix_history = dynamic_cast<FixNeighHistoryThmc *>(history);
   if (fix_history == nullptr) error->all(FLERR, "pair thmc: its history fix has the wrong style");
+  if (fix_history->values_per_contact() != slot_doubles())
+    error->all(FLERR, fmt::format("pair thmc: storage {} keeps {} doubles of history per contact, this simulation's "
+                                  "history has {}: storage cannot change once pair thmc has run (write the states "
+                                  "with thmc/states write and read them into a new simulation)",
+                                  compact_storage ? "float" : "double", slot_doubles(),
+                                  fix_history->values_per_contact()));
 
   // Largest radius per type (for the cutoff).
   std::vector<double> onerad(maxrad.size(), 0.0);

@@ -61,6 +61,7 @@ target_compile_options(thmc_lammps_compare_tables PRIVATE ${_thmc_lammps_warning
 target_compile_features(thmc_lammps_compare_tables PRIVATE cxx_std_17)
 
 set(_deck ${CMAKE_CURRENT_SOURCE_DIR}/../inputs/in.cemented_sample.lmp)
+set(_replay_deck ${CMAKE_CURRENT_SOURCE_DIR}/in.replay.lmp)  # two touching grains (tests 2g', 2j)
 set(_runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
 file(MAKE_DIRECTORY ${_runs})
 set(_steps 3000)
@@ -179,6 +180,36 @@ set_tests_properties(${_t}refuses_normalisation PROPERTIES ENVIRONMENT "${_mpi_e
 run_sample(full_scalar 1 -var kernel scalar)
 compare(kernel_batch_equals_scalar full full_scalar 0)
 
+# 2g'. pair_style thmc storage float (each contact's history packed, thmc::CompactState: reals as
+#     floats but the gap): the same counts, and stresses within 1e-4 of storage double, relative to
+#     each column's largest value (measured on this sample: bond and grain virial diagonals 3e-8 to
+#     5e-8, off-diagonals up to 3e-6, the small yz stress 1.8e-5); batch == scalar to the bit; a
+#     restart keeps the storage (the same table, to the bit, as the second run of one process), and
+#     a storage the restart's history was not written with is refused; 1 vs 2 ranks below.
+run_sample(full_float 1 -var storage float)
+compare(storage_float_near_double full full_float 1e-4)
+run_sample(full_float_scalar 1 -var storage float -var kernel scalar)
+compare(storage_float_batch_equals_scalar full_float full_float_scalar 0)
+set(_restart float.restart)
+run_sample(split_float 1 -var mode split -var storage float)
+run_sample(first_float 1 -var mode first -var storage float)
+set_tests_properties(${_t}run_first_float PROPERTIES FIXTURES_SETUP "first_float;float_restart_file")
+run_sample(second_float 1 -var mode second)
+set_tests_properties(${_t}run_second_float PROPERTIES FIXTURES_REQUIRED float_restart_file)
+compare(restart_keeps_storage split_float second_float 0 ${_after})
+add_test(NAME ${_t}refuses_restart_storage_change
+         COMMAND ${_lmp} -in ${_deck} -log none -var mode second -var steps ${_steps} -var split ${_split}
+                 -var restart ${_runs}/float.restart -var restart_storage double
+                 -var out ${_runs}/refused_storage.txt -var csv ${_runs}/refused_storage.csv ${_lmp_args})
+set_tests_properties(${_t}refuses_restart_storage_change PROPERTIES FIXTURES_REQUIRED float_restart_file
+                     ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "per-contact history .fix neigh/history. of [0-9]+ values per contact, this pair stores [0-9]+ .its contact state with its storage setting.")
+set(_restart sample.restart)
+add_test(NAME ${_t}refuses_storage_change_between_runs
+         COMMAND ${_lmp} -in ${_replay_deck} -log none -var storage_then float ${_lmp_args})
+set_tests_properties(${_t}refuses_storage_change_between_runs PROPERTIES ENVIRONMENT "${_mpi_env}"
+                     PASS_REGULAR_EXPRESSION "ERROR: pair thmc: storage float keeps [0-9]+ doubles of history per contact, this simulation's history has [0-9]+: storage cannot change once pair thmc has run")
+
 # 2d. Input a user cannot mean: another unit style, a temperature in degrees C, a pressure in MPa.
 add_test(NAME ${_t}refuses_units_metal
          COMMAND ${_lmp} -in ${_deck} -log none -var units metal -var steps 10
@@ -240,7 +271,6 @@ states_refused(missing_file "cannot read '[^']*no_such_states.txt': No such file
 
 # 2j. thmc/replay (a benchmark command) steps the contacts the last evaluation stepped: one for two
 #     touching grains; refused once the atoms have moved (here apart: none to step), and for 0 passes.
-set(_replay_deck ${CMAKE_CURRENT_SOURCE_DIR}/in.replay.lmp)
 add_test(NAME ${_t}replay_steps_the_last_contacts COMMAND ${_lmp} -in ${_replay_deck} -log none ${_lmp_args})
 set_tests_properties(${_t}replay_steps_the_last_contacts PROPERTIES ENVIRONMENT "${_mpi_env}"
                      PASS_REGULAR_EXPRESSION "thmc/replay: 1 contacts, 2 passes: batch [0-9.]+ ns, scalar [0-9.]+ ns per contact"
@@ -283,14 +313,14 @@ add_executable(thmc_lammps_alter_restart alter_restart.cpp)
 target_compile_options(thmc_lammps_alter_restart PRIVATE ${_thmc_lammps_warnings})
 target_compile_features(thmc_lammps_alter_restart PRIVATE cxx_std_17)
 set(_refusal_state_doubles
-    "ERROR: pair thmc: restart file '[^']*altered_state_doubles.restart': written with thmc [0-9.]+, features rolling.twisting.bond.environment_updates, [0-9]+ doubles of contact state; this build has thmc [0-9.]+, features rolling.twisting.bond.environment_updates, [0-9]+ doubles: its per-contact states cannot be read")
+    "ERROR: pair thmc: restart file '[^']*altered_state_doubles.restart': written with thmc [0-9.]+, features rolling.twisting.bond.environment_updates, [0-9]+ doubles of contact state; this build has thmc [0-9.]+, features rolling.twisting.bond.environment_updates, [0-9]+ doubles .storage double. or [0-9]+ .storage float.: its per-contact states cannot be read")
 set(_refusal_features
     "ERROR: pair thmc: restart file '[^']*altered_features.restart': written with thmc [0-9.]+, features rolling.twisting.bond, [0-9]+ doubles of contact state; this build has thmc [0-9.]+, features rolling.twisting.bond.environment_updates")
 set(_refusal_layout "ERROR: pair thmc: restart file '[^']*altered_layout.restart': contact-state layout 0x[0-9a-f]+ .* differs from this build's 0x[0-9a-f]+")
 set(_refusal_coefficients "ERROR: pair thmc: restart file '[^']*altered_coefficients.restart': [0-9]+ pair_coeff parameters per type pair")
 set(_refusal_legacy "ERROR: pair thmc: restart file '[^']*altered_legacy.restart': no pair thmc layout record .written by an older pair thmc")
 set(_refusal_history
-    "ERROR: pair thmc: restart file '[^']*altered_history.restart': per-contact history .fix neigh/history. of [0-9]+ values per contact, this build stores [0-9]+")
+    "ERROR: pair thmc: restart file '[^']*altered_history.restart': per-contact history .fix neigh/history. of [0-9]+ values per contact, this pair stores [0-9]+")
 set(_refusal_format2
     "ERROR: pair thmc: restart file '[^']*altered_format2.restart': settings of format 2, written by thmc [0-9.]+ before the contact-state fingerprint of the library and the bond part's own parameters")
 foreach(change state_doubles features layout coefficients legacy history format2)
@@ -307,10 +337,10 @@ foreach(change state_doubles features layout coefficients legacy history format2
 endforeach()
 
 # 3a. Restart files of older formats this build reads: format 3 (before the energy budget: no
-#     energy fields; read with energy no and no dissipation so far) and format 4 (before the
-#     size_effect keyword: read with the paper's constant alpha_s). Each gives the same table, to
-#     the bit, as the unaltered file.
-foreach(format format3 format4)
+#     energy fields; read with energy no and no dissipation so far), format 4 (before the
+#     size_effect keyword: read with the paper's constant alpha_s) and format 5 (before the storage
+#     keyword: read with storage double). Each gives the same table, to the bit, as the unaltered file.
+foreach(format format3 format4 format5)
   add_test(NAME ${_t}alter_restart_${format}
            COMMAND thmc_lammps_alter_restart ${_runs}/sample.restart ${_runs}/altered_${format}.restart ${format})
   set_tests_properties(${_t}alter_restart_${format} PROPERTIES FIXTURES_REQUIRED restart_file
@@ -327,6 +357,11 @@ endforeach()
 if(MPIEXEC_EXECUTABLE)
   run_sample(full_np2 2)
   compare(ranks_1_vs_2 full full_np2 1e-9)
+  # With storage float the round-off of another summation order is rounded to float in the
+  # history at every step (measured: 2e-8 to 1e-6 of the diagonals, 2.6e-5 of the small yz
+  # stress): the bound of storage float against double, counts exact.
+  run_sample(full_float_np2 2 -var storage float)
+  compare(ranks_1_vs_2_storage_float full_float full_float_np2 1e-4)
   run_sample(second_np2 2 -var mode second)
   set_tests_properties(${_t}run_second_np2 PROPERTIES FIXTURES_REQUIRED restart_file)
   compare(restart_on_2_ranks split second_np2 1e-9 ${_after})

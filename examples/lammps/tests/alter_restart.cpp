@@ -11,8 +11,10 @@
 //                  fingerprint and the bond part's own parameters)
 //   format3        the record format 3, without the energy and size-effect fields (a file of a
 //                  pair thmc from before the energy budget, which this build reads)
-//   format4        the record format 4, without the size-effect fields (a file of a pair thmc
-//                  from before the size_effect keyword, which this build reads)
+//   format4        the record format 4, without the size-effect and storage fields (a file of a
+//                  pair thmc from before the size_effect keyword, which this build reads)
+//   format5        the record format 5, without the storage field (a file of a pair thmc from
+//                  before the storage keyword, which this build reads)
 // Exits 1, saying why, when the file does not hold exactly one record to change.
 #include <cstdint>
 #include <cstdio>
@@ -61,7 +63,7 @@ template <class T> void add(std::string& b, std::size_t at, T delta) {
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::cerr << "usage: thmc_lammps_alter_restart IN OUT state_doubles|features|layout|coefficients|legacy|history|format2|format3|format4\n";
+    std::cerr << "usage: thmc_lammps_alter_restart IN OUT state_doubles|features|layout|coefficients|legacy|history|format2|format3|format4|format5\n";
     return 2;
   }
   const std::string in = argv[1], out = argv[2], change = argv[3];
@@ -81,18 +83,19 @@ int main(int argc, char** argv) {
     else if (change == "coefficients") add<std::int32_t>(b, at + pair_coeffs, -1);
     else if (change == "legacy") b.erase(at, pair_record);
     else if (change == "format2") add<std::int32_t>(b, at + pair_format, 2 - get<std::int32_t>(b, at + pair_format));
-    else if (change == "format3" || change == "format4") {
+    else if (change == "format3" || change == "format4" || change == "format5") {
       // After the layout record: int environment/atom, three texts (int length, chars), int update,
       // int normalisation, double[8] counters; then the energy fields, int and double[6]; then the
-      // size effect, int and double[3].
+      // size effect, int and double[3]; then int storage.
       std::size_t p = at + pair_record + 4;
       for (int k = 0; k < 3; ++k) p += 4 + static_cast<std::size_t>(get<std::int32_t>(b, p));
       p += 4 + 4 + 8 * 8;
-      const std::size_t energy = 4 + 6 * 8, effect = 4 + 3 * 8;
-      get<std::int32_t>(b, p + energy + effect - 4);  // (exits unless the file holds them)
-      if (change == "format3") b.erase(p, energy + effect);
-      else b.erase(p + energy, effect);
-      const int format = change == "format3" ? 3 : 4;
+      const std::size_t energy = 4 + 6 * 8, effect = 4 + 3 * 8, storage = 4;
+      get<std::int32_t>(b, p + energy + effect + storage - 4);  // (exits unless the file holds them)
+      if (change == "format3") b.erase(p, energy + effect + storage);
+      else if (change == "format4") b.erase(p + energy, effect + storage);
+      else b.erase(p + energy + effect, storage);
+      const int format = change == "format3" ? 3 : change == "format4" ? 4 : 5;
       add<std::int32_t>(b, at + pair_format, format - get<std::int32_t>(b, at + pair_format));
     }
     else {
