@@ -5,7 +5,7 @@ if(NOT _thmc_have_json)
   return()
 endif()
 add_library(thmc_dem_core STATIC
-  src/config.cpp src/physics.cpp src/protocol.cpp src/analysis.cpp src/output.cpp src/size_effect.cpp
+  src/config.cpp src/physics.cpp src/protocol.cpp src/checkpoint.cpp src/analysis.cpp src/output.cpp src/size_effect.cpp
   src/environment.cpp src/vtk.cpp)
 target_include_directories(thmc_dem_core PUBLIC src)
 target_link_libraries(thmc_dem_core PUBLIC thmc::thmc PRIVATE thmc_project_options nlohmann_json::nlohmann_json)
