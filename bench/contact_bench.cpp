@@ -5,8 +5,11 @@
 // call ContactModel::update (the in-place form of step), and add forces and torques to both spheres.
 // items_per_second is contacts per second; counters give bytes of state per contact. The Checked
 // variant validates each state and kinematics first (thmc::validate_state, thmc::validate), as a
-// host does with input from outside (the Python module's step_batch).
+// host does with input from outside (the Python module's step_batch). The Compact variant keeps
+// the states packed (thmc/compact.hpp, as pair thmc's storage float) and unpacks, updates and
+// packs each one.
 #include <thmc/bond/law.hpp>
+#include <thmc/compact.hpp>
 #include <thmc/host.hpp>
 
 #include <benchmark/benchmark.h>
@@ -63,7 +66,7 @@ Scene make_scene(std::size_t contacts, Real gap) {
 
 enum class Bonds { none, intact, broken };
 
-template <unsigned Features, bool Checked = false>
+template <unsigned Features, bool Checked = false, bool Compact = false>
 void run(benchmark::State& bm, Real gap, Bonds bonds) {
   using Model = thmc::ContactModel<Real, Features>;
   const auto contacts = static_cast<std::size_t>(bm.range(0));
@@ -77,6 +80,13 @@ void run(benchmark::State& bm, Real gap, Bonds bonds) {
       if (bonds == Bonds::broken) st.bond_status = thmc::BondStatus::broken;
     }
   }
+  using Packed = thmc::CompactState<typename Model::State>;
+  const std::size_t record = Packed::bytes() / sizeof(double);
+  std::vector<double> records(Compact ? contacts * record : 0);
+  if constexpr (Compact) {
+    for (std::size_t c = 0; c < contacts; ++c) Packed::pack(states[c], &records[c * record]);
+    states.clear();
+  }
   const thmc::ContactParameters<Real> params{};
   const Real dt = 1e-8;
   std::int64_t step = 0;
@@ -88,7 +98,14 @@ void run(benchmark::State& bm, Real gap, Bonds bonds) {
         thmc::validate_state(states[c]);
         thmc::validate(k);
       }
-      const thmc::ContactForces<Real> out = Model::update(params, states[c], k, dt, step);
+      thmc::ContactForces<Real> out;
+      if constexpr (Compact) {
+        typename Model::State state = Packed::unpack(&records[c * record]);
+        out = Model::update(params, state, k, dt, step);
+        Packed::pack(state, &records[c * record]);
+      } else {
+        out = Model::update(params, states[c], k, dt, step);
+      }
       s.f[i] += out.force_i;
       s.f[j] -= out.force_i;
       s.t[i] += out.torque_i;
@@ -98,11 +115,13 @@ void run(benchmark::State& bm, Real gap, Bonds bonds) {
     benchmark::ClobberMemory();
   }
   bm.SetItemsProcessed(static_cast<std::int64_t>(bm.iterations() * contacts));
-  bm.counters["state_bytes"] = sizeof(typename Model::State);
+  bm.counters["state_bytes"] = Compact ? Packed::bytes() : sizeof(typename Model::State);
   bm.counters["ns_per_contact"] = benchmark::Counter(
       static_cast<double>(bm.iterations() * contacts), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   if constexpr (Model::has_bond) {
     std::size_t intact = 0;
+    if constexpr (Compact)
+      for (std::size_t c = 0; c < contacts; ++c) intact += Model::bonded(Packed::unpack(&records[c * record]));
     for (const auto& st : states) intact += Model::bonded(st);
     bm.counters["intact_fraction"] = static_cast<double>(intact) / static_cast<double>(contacts);
   }
@@ -118,6 +137,9 @@ void BM_BondedContactFullOverlap(benchmark::State& bm) { run<f::full>(bm, -1e-7,
 void BM_BondedContactNoRollingTwisting(benchmark::State& bm) { run<f::bond>(bm, 1e-7, Bonds::intact); }
 void BM_BondedContactBroken(benchmark::State& bm) { run<f::full>(bm, -1e-7, Bonds::broken); }
 void BM_BondedContactEnvironmentUpdates(benchmark::State& bm) { run<f::all>(bm, 1e-7, Bonds::intact); }
+void BM_BondedContactEnvironmentUpdatesCompact(benchmark::State& bm) {
+  run<f::all, false, true>(bm, 1e-7, Bonds::intact);
+}
 
 #define THMC_CONTACT_BENCH(name) BENCHMARK(name)->Arg(1000)->Arg(1000000)->Unit(benchmark::kMicrosecond)
 THMC_CONTACT_BENCH(BM_ParticleContact);
@@ -128,6 +150,7 @@ THMC_CONTACT_BENCH(BM_BondedContactFullOverlap);
 THMC_CONTACT_BENCH(BM_BondedContactNoRollingTwisting);
 THMC_CONTACT_BENCH(BM_BondedContactBroken);
 THMC_CONTACT_BENCH(BM_BondedContactEnvironmentUpdates);
+THMC_CONTACT_BENCH(BM_BondedContactEnvironmentUpdatesCompact);
 
 }  // namespace
 
