@@ -172,7 +172,8 @@ void PairThmc::step_contacts(bool commit, double step_dt, std::int64_t step, Ste
     (void)f;
     return nullptr;
   };
-  // Every listed pair (i, j) in the list's order, with its history slot and flag.
+  // Every listed pair (i, j) in the list's order, with its history slot and flag (the stride a
+  // constant with storage double).
   const int stride = Compact ? compact_doubles() : state_doubles;
   const auto for_each_listed = [&](auto &&f) {
     for (int ii = 0; ii < inum; ii++) {
@@ -234,6 +235,9 @@ bool PairThmc::needs_kernel(int i, int j, double *slot, int *touch, bool commit)
   }
   return false;
 }
+// The rule for thmc/replay too (pair_thmc_replay.cpp), with commit false.
+template bool PairThmc::needs_kernel<false>(int, int, double *, int *, bool);
+template bool PairThmc::needs_kernel<true>(int, int, double *, int *, bool);
 
 template <bool Compact>
 void PairThmc::scatter_contact(const ListedContact &c, const State &next, const thmc::ContactForces<double> &forces,

@@ -98,9 +98,8 @@ long long PairThmc::form_bonds(int groupbit) {
   const thmc::HydrateProperties<double> global_hydrate =
       environment_per_atom || weibull ? thmc::HydrateProperties<double>{} : hydrate(global);
   double formed = 0.0;
-  for_each_listed_pair(list, [&](int i, int j, int jj) {
+  for_each_listed_slot(list, fix_history, slot_doubles(), [&](int i, int j, double *slot, int *flag) {
     if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
-    double *slot = &fix_history->firstvalue[i][slot_doubles() * jj];
     State s = load_state(slot);
     if (s.bond_status != thmc::BondStatus::none) return;  // intact stays, broken does not re-form
     const double gap = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]);
@@ -119,7 +118,7 @@ long long PairThmc::form_bonds(int groupbit) {
       error->one(FLERR, std::string("pair thmc: bond formation: ") + e.what());
     }
     store_state(slot, s);
-    fix_history->firstflag[i][jj] = 1;
+    *flag = 1;
     formed += 1.0;
   });
   double total = 0.0;
@@ -175,18 +174,13 @@ void PairThmc::update_bonds() {
   const thmc::Environment<double> global = global_environment();
   const thmc::HydrateProperties<double> global_hydrate = environment_per_atom ? thmc::HydrateProperties<double>{}
                                                                                : hydrate(global);
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      double *slot = &fix_history->firstvalue[i][slot_doubles() * jj];
-      State s = load_state(slot);
-      if (s.bond_status != thmc::BondStatus::intact) continue;
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      s = Model::update_environment(s, environment_per_atom ? hydrate(pair_environment(i, j, global))
-                                                            : global_hydrate);
-      store_state(slot, s);
-    }
-  }
+  for_each_listed_slot(list, fix_history, slot_doubles(), [&](int i, int j, double *slot, int *) {
+    State s = load_state(slot);
+    if (s.bond_status != thmc::BondStatus::intact) return;
+    s = Model::update_environment(s, environment_per_atom ? hydrate(pair_environment(i, j, global))
+                                                          : global_hydrate);
+    store_state(slot, s);
+  });
   report_caveats();
 }
 

@@ -100,6 +100,16 @@ void for_each_listed_pair(const NeighList *list, F &&f) {
   }
 }
 
+/// The same with each pair's history slot and flag: f(i, j, slot, flag), the slots `stride`
+/// doubles apart (PairThmc::slot_doubles()). (The contact loop, PairThmc::step_contacts, walks the
+/// list itself, over its arrays held in locals.)
+template <class F>
+void for_each_listed_slot(const NeighList *list, FixNeighHistoryThmc *history, int stride, F &&f) {
+  for_each_listed_pair(list, [&](int i, int j, int jj) {
+    f(i, j, &history->firstvalue[i][stride * jj], &history->firstflag[i][jj]);
+  });
+}
+
 }  // namespace pair_thmc_detail
 }  // namespace LAMMPS_NS
 

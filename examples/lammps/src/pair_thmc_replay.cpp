@@ -29,18 +29,18 @@ double median(std::vector<double> v) {
 
 PairThmc::ReplayTimes PairThmc::replay(int repeats) {
   if (!list || !fix_history) error->all(FLERR, "thmc/replay: no neighbor list yet (run first)");
-  // The contacts the loop hands to the kernel, in the list's order: touching, or with history
-  // whose bond status is not none (needs_kernel's rule), with their stored states.
+  // The contacts the loop hands to the kernel (needs_kernel, which changes nothing without a
+  // commit), in the list's order, with their stored states.
   std::vector<State> before;
   std::vector<std::uint32_t> first, second;
   std::vector<const thmc::ContactParameters<double> *> params;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
-  for_each_listed_pair(list, [&](int i, int j, int jj) {
-    const State s = load_state(&fix_history->firstvalue[i][slot_doubles() * jj]);
-    const bool touching = thmc::surface_gap(vec(x[i]), vec(x[j]), radius[i], radius[j]) < 0.0;
-    if (!touching && (fix_history->firstflag[i][jj] == 0 || s.bond_status == thmc::BondStatus::none)) return;
-    before.push_back(s);
+  for_each_listed_slot(list, fix_history, slot_doubles(), [&](int i, int j, double *slot, int *touch) {
+    const bool stepped = compact_storage ? needs_kernel<true>(i, j, slot, touch, false)
+                                         : needs_kernel<false>(i, j, slot, touch, false);
+    if (!stepped) return;
+    before.push_back(load_state(slot));
     first.push_back(static_cast<std::uint32_t>(i));
     second.push_back(static_cast<std::uint32_t>(j));
     params.push_back(&pair_coeffs(atom->type[i], atom->type[j]).contact);

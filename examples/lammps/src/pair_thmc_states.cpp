@@ -27,21 +27,13 @@ static_assert(std::is_trivially_copyable_v<Record>, "records travel between rank
 
 // The pair's composition in the library's list: the name its state files carry.
 const char *const composition = thmc::compositions::All::name;
-
-// Every listed pair of this rank: f(i, j, its history slot, its flag).
-template <class F>
-void for_each_listed(const NeighList *list, FixNeighHistoryThmc *history, int stride, F &&f) {
-  for_each_listed_pair(list, [&](int i, int j, int jj) {
-    f(i, j, &history->firstvalue[i][stride * jj], &history->firstflag[i][jj]);
-  });
-}
 }  // namespace
 
 void PairThmc::write_states(const std::string &file) {
   if (!list || !fix_history) error->all(FLERR, "thmc/states write: no neighbor list yet (run first)");
   std::vector<Record> mine;
   tagint *tag = atom->tag;
-  for_each_listed(list, fix_history, slot_doubles(), [&](int i, int j, double *slot, int *touch) {
+  for_each_listed_slot(list, fix_history, slot_doubles(), [&](int i, int j, double *slot, int *touch) {
     if (*touch == 0) return;  // no history: nothing to carry
     Record r{tag[i], tag[j], {}};
     r.state = load_state(slot);
@@ -112,7 +104,7 @@ void PairThmc::read_states(const std::string &file) {
 void PairThmc::apply_pending_states() {
   tagint *tag = atom->tag;
   long long applied = 0;
-  for_each_listed(list, fix_history, slot_doubles(), [&](int i, int j, double *slot, int *touch) {
+  for_each_listed_slot(list, fix_history, slot_doubles(), [&](int i, int j, double *slot, int *touch) {
     const bool swap = tag[i] > tag[j];
     const auto found = pending_states.find(swap ? std::make_pair(tag[j], tag[i]) : std::make_pair(tag[i], tag[j]));
     if (found == pending_states.end()) return;

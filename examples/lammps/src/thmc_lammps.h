@@ -1,4 +1,4 @@
-// Registers thmc's LAMMPS styles (pair thmc, fix thmc/form, compute thmc/stress/atom) with a LAMMPS
+// Registers thmc's LAMMPS styles (every style of thmc_styles.h) with a LAMMPS
 // instance, for LAMMPS builds without the PLUGIN package. Call it after creating the instance, before the input runs.
 #pragma once
 
