@@ -12,6 +12,7 @@ pybind11_add_module(thmc_python MODULE
   src/bindings/hydrate.cpp
   src/bindings/bond.cpp
   src/bindings/law.cpp
+  src/bindings/law_testing.cpp
   src/bindings/internal.cpp
   src/bindings/bench_loop.cpp)
 target_link_libraries(thmc_python PRIVATE thmc::thmc thmc_project_options)
