@@ -22,6 +22,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/pair_motion.hpp"
 #include "support/same_fields.hpp"
 
 #include <algorithm>
@@ -594,6 +595,42 @@ TEST(BatchLayout, RoundTripAndRemainder) {
     if (c < count) EXPECT_EQ(std::memcmp(&out[c], &states[c], sizeof(Model::State)), 0) << c;
     else EXPECT_EQ(std::memcmp(&out[c], &untouched[c], sizeof(Model::State)), 0) << c;
   }
+}
+
+// A bond created on a touching contact clears the stored frame and keeps the particle sliders;
+// when the spheres then part, the sliders' energy is lost: the step reports it as the parting
+// dissipation |F|^2 / (2 k_s) - F . (v_t dt) / 2 (docs/physics.md section 16), alone and in a block
+// whose other lanes still touch, to the bit.
+TEST(BatchEnergy, ABondedContactThatPartsLosesItsSlidersAloneAndInABlock) {
+  using Law = thmc::ContactModel<double, feature::full | feature::energy_budget>;
+  using Batch = thmc::batch::LawBatch<Law>;
+  const Law::Parameters params = thmc::ContactParameters<double>{};
+  const double r = 1e-4, dt = 1e-8;
+  // Touching and sheared along y for 20 steps (no rolling or twisting: a load of the shear slider alone).
+  thmc::PairKinematics<double> k = thmc_test::pair_at(r, r, 2 * r - 2e-7);
+  k.velocity_i = {0, 0.05, 0};
+  Law::State s{};
+  for (int n = 0; n < 20; ++n) s = Law::step(params, s, k, dt, n).state;
+  ASSERT_GT(thmc::norm(s.particle_shear_force), 0.0);
+  const Law::State bonded = Law::create_bond(s, thmc_test::test_bond());
+  thmc::PairKinematics<double> apart = thmc_test::pair_at(r, r, 2 * r + 1e-9);
+  apart.velocity_i = k.velocity_i;
+  const Law::StepResult alone = Law::step(params, bonded, apart, dt, 20);
+  const thmc::Vec3<double> f = bonded.particle_shear_force, du = thmc::Vec3<double>{0, 0.05, 0} * dt;
+  const double ks = thmc::particle_stiffness(params.particle, r, r).shear;
+  const double expected = thmc::dot(f, f) / (2 * ks) - thmc::dot(f, du) / 2;
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(alone.forces.energy.sliding, expected, 1e-12 * expected);
+  // The same contact in lane 0, the other lanes touching.
+  std::vector<Law::State> states(Batch::width, s);
+  std::vector<thmc::PairKinematics<double>> kin(Batch::width, k);
+  states[0] = bonded;
+  kin[0] = apart;
+  std::vector<Law::Forces> forces(Batch::width);
+  Batch::update(params, states.data(), kin.data(), Batch::width, dt, 20, forces.data());
+  EXPECT_EQ(std::memcmp(&forces[0].energy, &alone.forces.energy, sizeof alone.forces.energy), 0)
+      << forces[0].energy.sliding << " against " << alone.forces.energy.sliding;
+  EXPECT_EQ(std::memcmp(&states[0], &alone.state, sizeof alone.state), 0);
 }
 
 // The block state stores exactly the fields of the scalar state: switched-off features take no

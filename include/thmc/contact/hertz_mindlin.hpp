@@ -111,7 +111,7 @@ struct HertzMindlinParticle {
     };
     if (lane::none(touching)) {
       if constexpr (Sums::energy_budget)
-        if (lane::any(c.frame.gap + c.closing < L(0))) detail::part_sliders_energy(old, c, at_last_step(), sums);
+        if (lane::any(detail::sliders_loaded(old))) detail::part_sliders_energy(old, c, at_last_step(), sums);
       detail::reset_particle_sliders(s);
       return {touching, L(0), L(0)};
     }

@@ -178,6 +178,17 @@ THMC_HD THMC_INLINE L slider_dissipation(const X& old_rotated, const X& trial, c
   return d;
 }
 
+/// The lanes whose sliders hold a force or moment: those whose energy is lost when the spheres
+/// part. (Not the last gap: a bond created on a touching contact clears the stored frame and keeps
+/// the sliders.)
+template <class L, bool Rolling, bool Twisting>
+THMC_HD THMC_INLINE auto sliders_loaded(const ParticleSlice<L, Rolling, Twisting>& s) noexcept {
+  auto loaded = differs(s.particle_shear_force, lane::zero3<L>());
+  if constexpr (Rolling) loaded = loaded || differs(s.particle_rolling_moment, lane::zero3<L>());
+  if constexpr (Twisting) loaded = loaded || differs(s.particle_twisting_moment, L(0));
+  return loaded;
+}
+
 /// The sliders' energy in the lanes that part while the others are apart too (the particle part's
 /// early return; see slider_dissipation).
 template <class L, bool Rolling, bool Twisting, class Sums>
@@ -300,7 +311,7 @@ struct LinearParticle {
     const auto touching = c.frame.gap < L(0);
     if (lane::none(touching)) {
       if constexpr (Sums::energy_budget)
-        if (lane::any(c.frame.gap + c.closing < L(0)))  // parting: the sliders' energy is lost
+        if (lane::any(detail::sliders_loaded(old)))  // parting: the sliders' energy is lost
           detail::part_sliders_energy(old, c, particle_stiffness(params.particle, c.radius_i, c.radius_j), sums);
       detail::reset_particle_sliders(s);
       return {touching, L(0), L(0)};
