@@ -5,7 +5,7 @@ endif()
 # independent linear algebra for reference checks
 thmc_optional_package(_thmc_have_eigen Eigen3 "the Eigen reference tests" libeigen3-dev 3.3 NO_MODULE)
 # The tests that include Eigen (directly or through thmc/eigen.hpp); only these link it.
-set(THMC_EIGEN_TESTS thmc_contact_timestep_eigen_test thmc_math_eigen_test)
+set(THMC_EIGEN_TESTS thmc_contact_timestep_eigen_test thmc_math_eigen_test thmc_bond_spin_floquet_test)
 include(GoogleTest)
 
 # One executable per test source: tests/<group>/<name>_test.cpp -> thmc_<group>_<name>_test.

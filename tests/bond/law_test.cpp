@@ -315,16 +315,18 @@ void expect_objective_under_rigid_rotation(bool chord_velocities) {
   }
   const double a = omega * dt * steps;
   // Tolerances: the frame follows the pair to third order per step (smallest rotation + spin about
-  // the normal): 1.9e-6 after 20 rad in 2e-3 rad steps. A half-step host's shear springs also see
-  // the chord of each step's turn against the arc its spins turn, d delta^3 / 24 per step (1.2e-3
-  // of the force after 20 rad here; the law before this form: 6x, the history turned with the
-  // pair at b but incremented at m).
+  // the normal): 1.9e-6 after 20 rad in 2e-3 rad steps (9.6e-7 for the half-step law, whose spin is
+  // taken about the mid-step normal). A half-step host's shear springs see the chord of each
+  // step's turn; the law takes it to the measure of the spins' turn (1 - (|w| dt)^2 / 12), so a
+  // rigid rotation makes no slip: 1.4e-10 of the force after 20 rad (the law before: 9.8e-4, the
+  // chord against the arc, d delta^3 / 24 per step; before that 6x more, the history turned with
+  // the pair at b but incremented at m).
   const bool shear_chord = chord_velocities;
   auto expect_rotated = [&](const V& now, const V& before, const char* what) {
     const double m = thmc::norm(before);
     const bool shear = std::string(what).find("shear") != std::string::npos;
-    const double magnitude_tol = shear && shear_chord ? 2e-3 : 1e-12;
-    const double direction_tol = shear && shear_chord ? 2.5e-3 : 1e-5;
+    const double magnitude_tol = shear && shear_chord ? 1e-9 : 1e-12;
+    const double direction_tol = 1e-5;
     EXPECT_NEAR(thmc::norm(now), m, magnitude_tol * m) << what;
     EXPECT_LT(thmc::norm(now - thmc_test::rotate(before, axis, a)), direction_tol * m) << what;
     std::printf("%s, %s: |F| rel change %.3g, direction error %.3g\n", Model::velocity_timing::name, what,

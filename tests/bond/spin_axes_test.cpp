@@ -142,8 +142,8 @@ TEST(SpinAxes, NoGrowthPerRadianUnderLeapfrog) {
                       name(a), name(p), rate.omega, fraction, s.angle, s.early, s.late, s.growth_per_radian(),
                       s.intact ? "" : ", BROKEN");
           EXPECT_TRUE(s.intact) << name(a) << " " << name(p) << " " << rate.omega << " " << fraction;
-          // No secular growth: the second half's largest error within 5 % of the first half's.
-          EXPECT_LE(s.late, 1.05 * s.early + 1e-9) << name(a) << " " << name(p) << " " << rate.omega << " " << fraction;
+          // No secular growth: the second half's largest error within 1 % of the first half's.
+          EXPECT_LE(s.late, 1.01 * s.early + 1e-9) << name(a) << " " << name(p) << " " << rate.omega << " " << fraction;
           worst = std::max(worst, s.growth_per_radian());
         }
     }
@@ -153,10 +153,10 @@ TEST(SpinAxes, NoGrowthPerRadianUnderLeapfrog) {
 // The spinning pair by itself, unperturbed (on demand, THMC_SPIN_SWEEP=1): started as a rigid
 // rotation about an axis with a component normal to the bond, it swings in the bond's stiffest mode
 // (its shear spring must give the centripetal force), with an energy error some 100 times that of
-// the perturbations above. Over 3e4 rad at 1e5 rad/s that swing is steady up to 0.7 of the critical
-// step and grows from 0.8 (docs/physics.md section 11, "The spin's own margin"); at 3e4 rad/s it
-// is steady up to 0.9.
-TEST(SpinAxes, UnperturbedFastSpinIsSteadyUpToSevenTenthsOfTheCriticalStep) {
+// the perturbations above. Over 3e4 rad that swing is steady at 3e4 and 1e5 rad/s up to 0.9 of the
+// critical step (docs/physics.md section 11, "The spin's own margin"; the law before the spins'
+// mean lever grew from 0.8 at 1e5 rad/s, 1.2-3.9x from the first half to the second at 0.9).
+TEST(SpinAxes, UnperturbedFastSpinIsSteadyUpToTheCriticalStep) {
   if (!sweep()) GTEST_SKIP() << "on demand: THMC_SPIN_SWEEP=1 (some 2e7 steps)";
   for (double omega : {3e4, 1e5})
     for (Axis a : {Axis::normal, Axis::oblique})
@@ -167,10 +167,8 @@ TEST(SpinAxes, UnperturbedFastSpinIsSteadyUpToSevenTenthsOfTheCriticalStep) {
                     name(a), omega, fraction, s.angle, s.early, s.late, s.shear_early, s.shear_late,
                     s.intact ? "" : ", BROKEN");
         EXPECT_TRUE(s.intact) << name(a) << " " << omega << " " << fraction;
-        if (fraction <= 0.7 || omega < 1e5) {
-          EXPECT_LE(s.late, 1.05 * s.early) << name(a) << " " << omega << " " << fraction;
-          EXPECT_LE(s.shear_late, 1.05 * s.shear_early) << name(a) << " " << omega << " " << fraction;
-        }
+        EXPECT_LE(s.late, 1.01 * s.early) << name(a) << " " << omega << " " << fraction;
+        EXPECT_LE(s.shear_late, 1.01 * s.shear_early) << name(a) << " " << omega << " " << fraction;
       }
 }
 

@@ -81,6 +81,7 @@ TEST(CarryTangential, SpinAboutTheNormalIsFollowed) {
   thmc::ContactFrame<double> f{};
   f.normal = n;
   f.mean_spin = 5.0;
+  f.mean_angular_velocity = n * 5.0;  // a frame as contact_frame builds it: mean_spin = w_mean . n
   const double dt = 1e-4;
   for (int s = 0; s < 10000; ++s) h = thmc::carry_tangential(h, n, f, dt);  // 5 rad
   EXPECT_NEAR(h.x, std::cos(5.0), 1e-12);
@@ -104,7 +105,8 @@ TEST(CarryTangential, NormalComponentStaysAtRoundingLevel) {
   for (int s = 0; s < 100000; ++s) {
     V nn = n + V{g(rng), g(rng), g(rng)} * 1e-3;
     f.normal = nn * (1 / thmc::norm(nn));
-    f.mean_spin = g(rng);
+    f.mean_angular_velocity = V{g(rng), g(rng), g(rng)};
+    f.mean_spin = thmc::dot(f.mean_angular_velocity, f.normal);
     h = thmc::carry_tangential(h, n, f, 1e-3);
     n = f.normal;
     worst = std::max(worst, std::fabs(thmc::dot(h, n)) / m0);

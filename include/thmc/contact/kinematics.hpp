@@ -110,8 +110,9 @@ constexpr double velocity_timing_step_factor() noexcept {
 
 /// The rotation that carries tangential history vectors from the previous contact frame into the
 /// current one: the smallest rotation taking the old normal a onto the new normal b, then the
-/// pair's spin about b over dt. A rotation, not a projection, so magnitudes are kept. Built once
-/// per step, applied to every history vector of the contact.
+/// pair's spin about b over dt (for a half-step host the mean spin about the mid-step normal m,
+/// the axis its spins turned about; for an on-step host about b). A rotation, not a projection, so
+/// magnitudes are kept. Built once per step, applied to every history vector of the contact.
 template <class Real>
 struct HistoryRotation {
   Vec3<Real> normal_sum;  ///< a + b
@@ -121,6 +122,8 @@ struct HistoryRotation {
   Real sin_spin;          ///< sin(spin angle)
   Real half_cos_minus_1;  ///< cos(spin angle / 2) - 1: carries the mid-step rates to the step's end
   Real half_sin;          ///< sin(spin angle / 2)
+  Real mid_scale;         ///< 1 / |a + b|: the mid-step normal is m = (a + b) mid_scale (0 for a reversed normal)
+  Real arc_scale;         ///< -(|w_mean| dt)^2 / 12: the chord of the step's turn against its arc (half-step host; 0 otherwise)
 };
 
 namespace detail {
@@ -159,9 +162,15 @@ THMC_HD THMC_INLINE HistoryRotation<L> history_rotation(const Vec3<L>& old_norma
   const auto reversed = !(one_plus_cos > L(Real(64) * std::numeric_limits<Real>::epsilon()));
   r.tilt_scale = lane::select(reversed, L(0), L(1) / one_plus_cos);
   r.normal = f.normal;
+  r.mid_scale = lane::sqrt(L(Real(0.5)) * r.tilt_scale);
+  // A half-step host's spins turned the pair about the mid-step normal m; an on-step host's are of
+  // b. (With a == b the two are the same to the bit.)
+  L spin = f.mean_spin;
+  if constexpr (HalfStep)
+    spin = lane::select(reversed, f.mean_spin, dot(f.mean_angular_velocity, r.normal_sum) * r.mid_scale);
   // cos a - 1 = -2 sin^2(a/2) and sin a; Taylor series for the small angles of a DEM step
   // (truncation below 1e-20 for |a| < 1e-3 rad), std::sin lane by lane beyond.
-  const L angle = f.mean_spin * dt;
+  const L angle = spin * dt;
   const L a2 = angle * angle;
   const auto small = a2 < L(Real(1e-6));
   r.cos_minus_1 = -a2 * (L(Real(0.5)) - a2 / L(24));
@@ -170,8 +179,9 @@ THMC_HD THMC_INLINE HistoryRotation<L> history_rotation(const Vec3<L>& old_norma
     const L h2 = a2 * L(Real(0.25));
     r.half_cos_minus_1 = -h2 * (L(Real(0.5)) - h2 / L(24));
     r.half_sin = angle * L(Real(0.5)) * (L(1) - h2 / L(6) + h2 * h2 / L(120));
+    r.arc_scale = dot(f.mean_angular_velocity, f.mean_angular_velocity) * (dt * dt) * L(Real(-1.0 / 12.0));
   } else {
-    r.half_cos_minus_1 = r.half_sin = L(0);
+    r.half_cos_minus_1 = r.half_sin = r.arc_scale = L(0);
   }
   if (!lane::all(small)) {
     const detail::SpinTerms<L> t = detail::exact_spin(
@@ -217,22 +227,30 @@ THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, con
   ContactFrame<L> m = f;
   const Vec3<L>& b = f.normal;
   const Vec3<L> a = r.normal_sum - b;
-  const L h = L(Real(0.5)) * r.tilt_scale;
+  const L h = L(Real(0.5)) * r.tilt_scale;  // 1 / |a + b|^2 = mid_scale^2
   const Vec3<L> e = a - b * dot(a, b);
   // Slip with both levers moved to the mid-step gap (each by closing / 4).
   Vec3<L> slip = f.tangential_velocity + cross(f.mean_angular_velocity, b) * (L(Real(0.5)) * closing);
   L approach = f.approach_rate;
   if constexpr (HalfStep) {
-    // A half-step host's spins act over the step about the mid-step normal m = (a + b) sqrt(h),
-    // as its velocities do: (l_i w_i + l_j w_j) x (m - b) is added, with
+    // Over a half-step host's step the spins turn the contact points about levers along the
+    // step's mean normal (a + b) / 2, the mean of the levers l a and l b the torques act on at its
+    // two ends: (l_i w_i + l_j w_j) x (a - b) / 2 is added, with
     // l_i w_i + l_j w_j = (l_i + l_j) w_mean + (l_i - l_j) (w_i - w_j) / 2 (its part along b
-    // joins the approach rate, x_n below).
+    // joins the approach rate, x_n below). The centres' chord (x_n - x_(n-1)) / dt is taken to the
+    // same measure of the turn by 1 - (|w_mean| dt)^2 / 12, so a rigid rotation makes no slip.
+    // About the unit mid-step normal m instead, the spins' slip is 1 / cos(tilt / 2) of the
+    // torques' work, and a pair turning about an axis normal to the bond pumps its stiffest
+    // modes (docs/physics.md section 11).
     const Vec3<L> spin_sum = f.mean_angular_velocity * (f.lever_i + f.lever_j) +
                              (f.rolling_rate + b * f.twisting_rate) * (L(Real(0.5)) * (f.lever_i - f.lever_j));
-    const Vec3<L> turn = cross(spin_sum, lane::select(h > L(0), r.normal_sum * lane::sqrt(h) - b, lane::zero3<L>()));
+    // (The centres' part of f's slip is f.tangential_velocity - (l_i w_i + l_j w_j) x b: its
+    // share of arc_scale is taken by the slip and by the turn's lever.)
+    const Vec3<L> lever = lane::select(h > L(0), (a - b) * L(Real(0.5)), lane::zero3<L>()) - b * r.arc_scale;
+    const Vec3<L> turn = cross(spin_sum, lever);
     const L turn_normal = dot(turn, b);
-    slip += turn - b * turn_normal;
-    approach += turn_normal;
+    slip += f.tangential_velocity * r.arc_scale + turn - b * turn_normal;
+    approach += approach * r.arc_scale + turn_normal;
   }
   const L a_roll = dot(a, f.rolling_rate);
   m.tangential_velocity = slip - e * (dot(a, slip) * h + L(Real(0.5)) * approach);
@@ -241,8 +259,8 @@ THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, con
   const auto tilted = h > L(0);
   // (Both arms spelled out: computing the tilted rate first and selecting after costs 11
   // instructions per scalar particle update, measured.)
-  m.twisting_rate = lane::all(tilted) ? (a_roll + f.twisting_rate / r.tilt_scale) * lane::sqrt(h)
-                                      : lane::select(tilted, (a_roll + f.twisting_rate / r.tilt_scale) * lane::sqrt(h),
+  m.twisting_rate = lane::all(tilted) ? (a_roll + f.twisting_rate / r.tilt_scale) * r.mid_scale
+                                      : lane::select(tilted, (a_roll + f.twisting_rate / r.tilt_scale) * r.mid_scale,
                                                      f.twisting_rate);
   if constexpr (HalfStep) {
     // The rates of a half-step host are those of the middle of the step: the increments they make
