@@ -5,7 +5,8 @@
 // whose increments are not the torques' work at second order in the turn per step puts a pair of
 // them off it, one mode growing as another decays (docs/physics.md section 11, "The spin's own
 // margin"). Spins about the line of centres, about an axis normal to it and about an oblique axis;
-// equal and unequal spheres; 1e4 and 1e5 rad/s; 0.5 and 0.9 of the critical step.
+// equal and unequal spheres; 1e4 and 1e5 rad/s; 0.5 and 0.9 of the critical step. And each host
+// convention at its own bound (section 12): stable at 0.99 of it, unstable at 1.01.
 #include <thmc/bond.hpp>
 
 #include <Eigen/Dense>
@@ -23,16 +24,21 @@ namespace {
 using Real = long double;
 using V = thmc::Vec3<Real>;
 using Model = thmc::ContactModel<Real, thmc::feature::full>;
+using OnStepModel = thmc::ContactModel<Real, thmc::feature::full | thmc::feature::on_step_velocities>;
 using Vector = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
 using Matrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
 constexpr Real pi = 3.14159265358979323846264338327950288L;
 
 struct Pair {
   V xa, xb, va, vb, wa, wb;
-  Model::State s;
+  V fa, ta, tb;  // the last step's force on a and torques: an on-step host's velocity estimate takes them
+  Model::State s;  // (the same State type for both conventions)
 };
 
+// Law: the half-step law, or the on-step law with a host that passes v_(n-1/2) + a_(n-1) dt / 2.
+template <class Law>
 struct Spin {
+  static constexpr bool on_step = !Law::half_step_velocities;
   Real ra, rb, ma, mb, ia, ib, dt, omega;
   V axis;
   Model::Parameters params = thmc::ContactParameters<Real>{};
@@ -41,6 +47,7 @@ struct Spin {
   template <class F>
   static void walk(Pair& p, Real omega, F&& f) {
     f(p.xa, 1e-4L), f(p.xb, 1e-4L), f(p.va, 10.0L), f(p.vb, 10.0L), f(p.wa, omega), f(p.wb, omega);
+    if constexpr (on_step) f(p.fa, 1e-2L), f(p.ta, 1e-7L), f(p.tb, 1e-7L);
     thmc::for_each_field(p.s, [&](const thmc::FieldInfo& info, auto& m) {
       using M = std::decay_t<decltype(m)>;
       if constexpr (std::is_same_v<M, Real> || std::is_same_v<M, V>) {
@@ -76,9 +83,14 @@ struct Spin {
   }
   // One leapfrog step; turned back by the spin's angle when seen from the turning frame.
   Pair step(Pair p, bool turning) const {
-    const thmc::PairKinematics<Real> k{p.xa, p.xb, p.va, p.vb, p.wa, p.wb, ra, rb};
-    const Model::StepResult r = Model::step(params, p.s, k, dt, 1);
+    thmc::PairKinematics<Real> k{p.xa, p.xb, p.va, p.vb, p.wa, p.wb, ra, rb};
+    if constexpr (on_step) {
+      k.velocity_i += p.fa * (dt / 2 / ma), k.velocity_j -= p.fa * (dt / 2 / mb);
+      k.angular_velocity_i += p.ta * (dt / 2 / ia), k.angular_velocity_j += p.tb * (dt / 2 / ib);
+    }
+    const typename Law::StepResult r = Law::step(params, p.s, k, dt, 1);
     p.s = r.state;
+    p.fa = r.forces.force_i, p.ta = r.forces.torque_i, p.tb = r.forces.torque_j;
     p.va += r.forces.force_i * (dt / ma), p.vb -= r.forces.force_i * (dt / mb);
     p.wa += r.forces.torque_i * (dt / ia), p.wb += r.forces.torque_j * (dt / ib);
     p.xa += p.va * dt, p.xb += p.vb * dt;
@@ -107,9 +119,10 @@ struct Multipliers {
 };
 
 // r_b: the second sphere's radius; fraction: of pair_critical_time_step.
+template <class Law = Model>
 Multipliers floquet(V axis, Real omega, Real fraction, Real rb) {
   const Real ra = 1e-4L, gap = 2e-6L, d = ra + rb + gap, rho = 2650;
-  Spin sp{ra, rb, rho * 4 / 3 * pi * ra * ra * ra, rho * 4 / 3 * pi * rb * rb * rb, 0, 0, 0, omega, axis};
+  Spin<Law> sp{ra, rb, rho * 4 / 3 * pi * ra * ra * ra, rho * 4 / 3 * pi * rb * rb * rb, 0, 0, 0, omega, axis};
   sp.ia = 0.4L * sp.ma * ra * ra, sp.ib = 0.4L * sp.mb * rb * rb;
   const thmc::BondProperties<Real> bond = thmc::bond_properties(
       ra, rb, gap, thmc::BondParameters<Real>{}, thmc::hydrate_properties(thmc::Environment<Real>{278, 10e6, 3}));
@@ -119,7 +132,7 @@ Multipliers floquet(V axis, Real omega, Real fraction, Real rb) {
   const thmc::BodyInertia<Real> a{sp.ma, sp.ia, ra}, b{sp.mb, sp.ib, rb};
   sp.dt = fraction * thmc::pair_critical_time_step(Model::stiffness(sp.params, s, ra, rb, gap), a, b);
   // A rigid rotation about the centre of mass (velocities of half a step earlier), run into its swing.
-  Pair p{{xa, 0, 0}, {xb, 0, 0}, {}, {}, axis * omega, axis * omega, s};
+  Pair p{{xa, 0, 0}, {xb, 0, 0}, {}, {}, axis * omega, axis * omega, {}, {}, {}, s};
   p.va = thmc::cross(axis * omega, thmc::rotate_about(p.xa, axis, -omega * sp.dt / 2));
   p.vb = thmc::cross(axis * omega, thmc::rotate_about(p.xb, axis, -omega * sp.dt / 2));
   for (int n = 0; n < 2000; ++n) p = sp.step(p, false);
@@ -159,6 +172,26 @@ TEST(SpinFloquet, NoModeOfASpinningBondedPairGrows) {
           worst = std::max(worst, m.largest);
         }
   std::printf("largest over all cases: %.2e\n", double(worst));
+}
+
+// Each convention at its own bound: the half-step law under a half-step host at 0.99 and 1.01
+// of pair_critical_time_step, the on-step law under an on-step host at 0.99 and 1.01 of
+// velocity_timing_step_factor<OnStepVelocities>() times it. About the line of centres, where the
+// rigid start excites no mode: what the multipliers show is the step alone.
+TEST(SpinFloquet, EachHostConventionIsStableBelowItsBoundAndNotAbove) {
+  const V own{1, 0, 0};
+  const Real on_step = thmc::velocity_timing_step_factor<thmc::OnStepVelocities>();
+  const Multipliers half_below = floquet<Model>(own, 1e4L, 0.99L, 1e-4L);
+  const Multipliers half_above = floquet<Model>(own, 1e4L, 1.01L, 1e-4L);
+  const Multipliers on_below = floquet<OnStepModel>(own, 1e4L, 0.99L * on_step, 1e-4L);
+  const Multipliers on_above = floquet<OnStepModel>(own, 1e4L, 1.01L * on_step, 1e-4L);
+  std::printf("half-step host: |lambda| - 1 = %.2e at 0.99, %.2e at 1.01; on-step host: %.2e at 0.99, %.2e at 1.01\n",
+              double(half_below.largest), double(half_above.largest), double(on_below.largest),
+              double(on_above.largest));
+  EXPECT_LT(half_below.largest, 1e-9L);
+  EXPECT_LT(on_below.largest, 1e-9L);
+  EXPECT_GT(half_above.largest, 1e-2L);  // a mode grows by more than 1 % per step
+  EXPECT_GT(on_above.largest, 1e-2L);
 }
 
 }  // namespace
