@@ -138,12 +138,9 @@ void init_bond(py::module_& m) {
       [](ArrayLike r1, ArrayLike r2, ArrayLike gap, ArrayLike lam) {
         const Broadcast<4> b = broadcast_reals<4>({r1, r2, gap, lam}, A4{"r1", "r2", "gap", "lam"});
         constexpr std::size_t F = 11;
-        std::array<py::array_t<double>, F> out;
-        std::array<double*, F> o{};
-        for (std::size_t k = 0; k < F; ++k) {
-          out[k] = output<double>(b.shape());
-          o[k] = out[k].mutable_data();
-        }
+        const Outputs<F> outputs(b.shape());
+        const auto& out = outputs.arrays;
+        const auto& o = outputs.data;
         b.run([&](ssize i, const std::array<const char*, 4>& p) {
           const thmc::BondGeometry<double> g = thmc::bond_geometry(load(p[0]), load(p[1]), load(p[2]), load(p[3]));
           const double v[F] = {g.bond_radius,       g.bond_width,        g.cap_height_1, g.cap_height_2,
@@ -456,12 +453,9 @@ void init_bond(py::module_& m) {
                               "hydrate.tensile_strength"});
         constexpr std::size_t F = kBondPropertyCount;
         const std::vector<BondPropertyField>& property_fields = bond_property_fields();
-        std::array<py::array_t<double>, F> out;
-        std::array<double*, F> o{};
-        for (std::size_t k = 0; k < F; ++k) {
-          out[k] = output<double>(b.shape());
-          o[k] = out[k].mutable_data();
-        }
+        const Outputs<F> outputs(b.shape());
+        const auto& out = outputs.arrays;
+        const auto& o = outputs.data;
         b.run([&](ssize i, const std::array<const char*, 6>& p) {
           thmc::HydrateProperties<double> h{};
           h.youngs_modulus = load(p[3]);

@@ -336,6 +336,20 @@ py::array_t<T> output(const std::vector<ssize>& shape) {
   return py::array_t<T>(shape);
 }
 
+/// N double output arrays over one broadcast shape, with their data pointers (what a result of N
+/// fields fills, element i of each in Broadcast::run's body).
+template <std::size_t N>
+struct Outputs {
+  std::array<py::array_t<double>, N> arrays;
+  std::array<double*, N> data{};
+  explicit Outputs(const std::vector<ssize>& shape) {
+    for (std::size_t k = 0; k < N; ++k) {
+      arrays[k] = output<double>(shape);
+      data[k] = arrays[k].mutable_data();
+    }
+  }
+};
+
 /// The result object: the array itself, or its single element as a Python scalar for scalar input.
 template <class T>
 py::object finish(const py::array_t<T>& out, bool scalar) {

@@ -231,12 +231,9 @@ void init_law(py::module_& m) {
       [](const Particle& particle, ArrayLike ri, ArrayLike rj) {
         thmc::validate(particle);
         const Broadcast<2> b = broadcast_reals<2>({ri, rj}, std::array<const char*, 2>{"radius_i", "radius_j"});
-        std::array<py::array_t<double>, 5> out;
-        std::array<double*, 5> o{};
-        for (std::size_t k = 0; k < 5; ++k) {
-          out[k] = output<double>(b.shape());
-          o[k] = out[k].mutable_data();
-        }
+        const Outputs<5> outputs(b.shape());
+        const auto& out = outputs.arrays;
+        const auto& o = outputs.data;
         b.run([&](ssize i, const std::array<const char*, 2>& p) {
           const double r_i = load(p[0]), r_j = load(p[1]);
           const thmc::ParticleStiffness<double> k = thmc::checked_particle_stiffness(particle, r_i, r_j);

@@ -244,12 +244,9 @@ struct Model {
     const Broadcast<4> b({std::move(states), real_array(ri, "radius_i"), real_array(rj, "radius_j"),
                           real_array(gap, "gap")},
                          {"state", "radius_i", "radius_j", "gap"});
-    std::array<py::array_t<double>, 4> out;
-    std::array<double*, 4> o{};
-    for (std::size_t k = 0; k < 4; ++k) {
-      out[k] = output<double>(b.shape());
-      o[k] = out[k].mutable_data();
-    }
+    const Outputs<4> outputs(b.shape());
+    const auto& out = outputs.arrays;
+    const auto& o = outputs.data;
     b.run([&](ssize i, const std::array<const char*, 4>& p) {
       const thmc::ContactStiffness<double> k =
           thmc::checked_stiffness<M>(params, read(p[0]), load(p[1]), load(p[2]), load(p[3]));
