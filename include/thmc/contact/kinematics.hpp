@@ -228,6 +228,7 @@ THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, con
   const Vec3<L>& b = f.normal;
   const Vec3<L> a = r.normal_sum - b;
   const L h = L(Real(0.5)) * r.tilt_scale;  // 1 / |a + b|^2 = mid_scale^2
+  const auto tilted = h > L(0);              // (h = 0: a normal reversed within the step)
   const Vec3<L> e = a - b * dot(a, b);
   // Slip with both levers moved to the mid-step gap (each by closing / 4).
   Vec3<L> slip = f.tangential_velocity + cross(f.mean_angular_velocity, b) * (L(Real(0.5)) * closing);
@@ -246,7 +247,7 @@ THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, con
                              (f.rolling_rate + b * f.twisting_rate) * (L(Real(0.5)) * (f.lever_i - f.lever_j));
     // (The centres' part of f's slip is f.tangential_velocity - (l_i w_i + l_j w_j) x b: its
     // share of arc_scale is taken by the slip and by the turn's lever.)
-    const Vec3<L> lever = lane::select(h > L(0), (a - b) * L(Real(0.5)), lane::zero3<L>()) - b * r.arc_scale;
+    const Vec3<L> lever = lane::select(tilted, (a - b) * L(Real(0.5)), lane::zero3<L>()) - b * r.arc_scale;
     const Vec3<L> turn = cross(spin_sum, lever);
     const L turn_normal = dot(turn, b);
     slip += f.tangential_velocity * r.arc_scale + turn - b * turn_normal;
@@ -256,7 +257,6 @@ THMC_HD THMC_INLINE ContactFrame<L> mid_step_rates(const ContactFrame<L>& f, con
   m.tangential_velocity = slip - e * (dot(a, slip) * h + L(Real(0.5)) * approach);
   m.rolling_rate = f.rolling_rate - e * (a_roll * h + L(Real(0.5)) * f.twisting_rate);
   // Along m: (a + b) . w / |a + b|, |a + b| = 1 / sqrt(h); along b for a reversed normal (h = 0).
-  const auto tilted = h > L(0);
   // (Both arms spelled out: computing the tilted rate first and selecting after costs 11
   // instructions per scalar particle update, measured.)
   m.twisting_rate = lane::all(tilted) ? (a_roll + f.twisting_rate / r.tilt_scale) * r.mid_scale
