@@ -474,6 +474,60 @@ TEST(ValidateState, RejectsOutOfRangeCodes) {
 
 // ---- checked_step ----
 
+// ---- pairs a host skips while they are apart ----
+
+// Two hosts drive the same pair with the same prescribed motion: a pair turning about z that
+// touches, parts, stays apart for many steps and touches again. One steps it every step; the other
+// skips it while it is apart with no intact bond and was not touching at its last step (as the
+// reference DEM and the LAMMPS pair do). Their forces and states are the same to the bit at every
+// step, a bond that breaks while apart included: the step after which a pair is idle leaves
+// nothing in its state that the next step reads (docs/physics.md section 11).
+template <class Model>
+void expect_skipping_changes_nothing(const typename Model::State& start, const char* label) {
+  const thmc::ContactParameters<double> p{};
+  const double ri = 1e-4, rj = 0.8e-4, dt = 1e-8, period = 400 * dt, spin = 2e3;  // rad/s about z
+  typename Model::State every = start, skipping = start;
+  bool was_touching = true;
+  int skipped = 0, touches = 0, broke = 0;
+  for (int n = 1; n <= 1600; ++n) {
+    const double t = n * dt, angle = spin * t;
+    const V axis{std::cos(angle), std::sin(angle), 0.0};
+    // centre distance: r_i + r_j - 1e-7 m at the start, apart by up to 3e-7 m half a period later
+    const double d = ri + rj + 1e-7 - 2e-7 * std::cos(2 * kPi * t / period);
+    thmc::PairKinematics<double> k = thmc_test::pair_at(ri, rj, d, axis);
+    const V tangent{-std::sin(angle), std::cos(angle), 0.0};
+    k.velocity_j = tangent * (spin * d) + axis * (2e-7 * 2 * kPi / period * std::sin(2 * kPi * t / period));
+    k.angular_velocity_i = {3.0, -2.0, spin};
+    k.angular_velocity_j = {-1.0, 4.0, spin + 5.0};
+    const bool touching = thmc::surface_gap(k.position_i, k.position_j, ri, rj) < 0;
+    const auto a = Model::step(p, every, k, dt, n);
+    broke += thmc::bond_event<Model>(every, a.state).broke ? 1 : 0;
+    every = a.state;
+    if (!Model::bonded(skipping) && !touching && !was_touching) {
+      ++skipped;
+      EXPECT_EQ(thmc::norm(a.forces.force_i), 0.0) << label << ", step " << n;
+    } else {
+      const auto b = Model::step(p, skipping, k, dt, n);
+      skipping = b.state;
+      EXPECT_EQ(std::memcmp(&a.forces, &b.forces, sizeof a.forces), 0) << label << ", step " << n;
+    }
+    touches += touching && !was_touching ? 1 : 0;
+    was_touching = touching;
+    EXPECT_EQ(std::memcmp(&every, &skipping, sizeof every), 0) << label << ", state after step " << n;
+  }
+  EXPECT_GE(touches, 3) << label;    // it touched again after being apart, more than once
+  EXPECT_GE(skipped, 300) << label;  // and was skipped for many steps in between
+  std::printf("%s: %d steps skipped, %d new touches, %d bonds broke\n", label, skipped, touches, broke);
+}
+
+TEST(IdlePairs, SkippingAPairWhileItIsApartChangesNothing) {
+  expect_skipping_changes_nothing<ParticleOnly>(ParticleOnly::State{}, "particle only");
+  expect_skipping_changes_nothing<Full>(Full::State{}, "full, no bond");
+  // A weak bond that breaks in tension as the pair first parts.
+  expect_skipping_changes_nothing<Full>(Full::create_bond(Full::State{}, thmc_test::test_bond(2e5, 1e-4, 0.01)),
+                                        "full, a bond that breaks");
+}
+
 TEST(CheckedStep, ValidInputGivesTheKernelsResult) {
   const auto p = thmc::ContactParameters<double>{};
   const Full::State s = Full::create_bond(Full::State{}, thmc_test::test_bond());

@@ -236,6 +236,12 @@ struct ContactLaw {
     Damping::step(params, old, s, c, contact, sums);
     Bond::step(params, old, s, c, sums);
     if (broke) *broke = sums.broke;
+    // A pair apart with no intact bond keeps nothing: its sliders are reset, and its frame is
+    // cleared, so its next step is a first step whether the host steps it meanwhile or skips it.
+    auto idle = !(f.gap < L(0));
+    if constexpr (has_bond) idle = idle && !lane::equal<L>(s.bond_status, BondStatus::intact);
+    s.normal = lane::select(idle, lane::zero3<L>(), s.normal);
+    s.gap = lane::select(idle, L(0), s.gap);
     // Totals (eqs. 1-4): the shear forces act at the contact point; the moments act on i, their
     // opposites on j.
     out.bond_force_i = sums.bond_force_i;

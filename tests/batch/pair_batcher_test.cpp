@@ -227,6 +227,7 @@ TEST(PairBatcher, InterleavedSphereArrays) {
 TEST(PairBatcher, EightLanesAndOneLane) {
   run_hosts<thmc::feature::full, simd::fixed_abi<double, 8>, false>("full, 8 lanes", kSteps);
   run_hosts<thmc::feature::full, simd::scalar_abi, false>("full, 1 lane", kSteps / 3);
+  run_hosts<thmc::feature::full, simd::fixed_abi<double, 1>, false>("full, 1 fixed-size lane", kSteps / 3);
 }
 TEST(PairBatcher, ParticleOnlyComposition) {
   run_hosts<thmc::feature::particle_only, simd::native_abi<double>, false>("particle only", kSteps);
