@@ -4,9 +4,8 @@ thmc_optional_package(_thmc_have_json nlohmann_json "the reference DEM" nlohmann
 if(NOT _thmc_have_json)
   return()
 endif()
-add_library(thmc_dem_core STATIC
-  src/config.cpp src/physics.cpp src/protocol.cpp src/checkpoint.cpp src/analysis.cpp src/output.cpp src/size_effect.cpp
-  src/environment.cpp src/vtk.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
+add_library(thmc_dem_core STATIC ${THMC_DEM_CORE_SOURCES})
 target_include_directories(thmc_dem_core PUBLIC src)
 target_link_libraries(thmc_dem_core PUBLIC thmc::thmc PRIVATE thmc_project_options nlohmann_json::nlohmann_json)
 target_compile_features(thmc_dem_core PUBLIC cxx_std_17)

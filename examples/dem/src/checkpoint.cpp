@@ -262,7 +262,9 @@ void Simulation::load_contacts(const std::string& text, const std::string& sourc
   }
   std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> at;  // (i, j), i < j -> contact
   for (std::size_t c = 0; c < contacts_.size(); ++c) at[{contacts_[c].i, contacts_[c].j}] = c;
-  std::vector<bool> given(contacts_.size(), false);
+  std::vector<const State*> given(contacts_.size(), nullptr);
+  std::vector<State> mirrored;  // the states given from the higher index, seen from the lower
+  mirrored.reserve(records.size());
   for (const auto& r : records) {
     const bool swapped = r.id_i > r.id_j;  // the state seen from the other particle
     const auto key = swapped ? std::make_pair(r.id_j, r.id_i) : std::make_pair(r.id_i, r.id_j);
@@ -273,13 +275,23 @@ void Simulation::load_contacts(const std::string& text, const std::string& sourc
     if (given[found->second])
       throw config_error(source + ": the contact of particles " + std::to_string(key.first) + " and " +
                          std::to_string(key.second) + " is given twice");
-    given[found->second] = true;
-    contacts_[found->second].state = swapped ? thmc::mirrored(r.state) : r.state;
+    given[found->second] = swapped ? &mirrored.emplace_back(thmc::mirrored(r.state)) : &r.state;
   }
   for (std::size_t c = 0; c < contacts_.size(); ++c)
     if (!given[c])
       throw config_error(source + ": no state for the listed contact of particles " + std::to_string(contacts_[c].i) +
                          " and " + std::to_string(contacts_[c].j));
+  // Every state checked: only now does this simulation change.
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    Contact& c = contacts_[k];
+    c.state = *given[k];
+    // A bond the text gives to a pair that had none here (states from another host): it gets an
+    // intact record, so that its breakage is counted and its fate kept like any other bond's.
+    if (Model::bonded(c.state) && c.bond < 0) {
+      c.bond = std::int32_t(bonds_.size());
+      bonds_.push_back(Bond{c.i, c.j, Fate::intact(), thmc::FailureTerm{}, -1, 0.0});
+    }
+  }
 }
 
 void Simulation::load_sample(std::string file) {  // a copy: restore() replaces cfg_

@@ -196,7 +196,9 @@ class Simulation {
   /// Every contact's state as text (thmc::write_states: particle indices, the library's columns).
   std::string contacts_text() const;
   /// Replaces every contact's state by the text's (thmc::read_states): the file must hold exactly
-  /// the listed contacts (a pair may be given either way round). Throws config_error naming the line.
+  /// the listed contacts (a pair may be given either way round). An intact bond on a pair with no
+  /// bond record here (states from another host) gets one. Throws config_error naming the line, and
+  /// then changes nothing.
   void load_contacts(const std::string& text, const std::string& source);
 
   /// Runs to the end of the test with all outputs (progress, rows, checkpoints, VTK, summary).

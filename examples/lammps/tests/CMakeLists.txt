@@ -56,6 +56,28 @@ set_tests_properties(${_t}normalisation_exact ${_t}normalisation_default_geometr
                      ${_t}states_text_continue PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 target_compile_options(thmc_lammps_bonded_pair_test PRIVATE ${_thmc_lammps_warnings})
 
+# The reference DEM (examples/dem) as the other host of the portable contact states: a bonded pair
+# goes LAMMPS -> file -> DEM -> file -> LAMMPS (LammpsDemRoundTrip), built where the DEM's sources
+# and nlohmann-json are here; otherwise a test says why it is skipped.
+set(_dem ${CMAKE_CURRENT_SOURCE_DIR}/../../dem)
+find_package(nlohmann_json 3.9 QUIET)
+if(EXISTS ${_dem}/sources.cmake AND nlohmann_json_FOUND)
+  include(${_dem}/sources.cmake)
+  list(TRANSFORM THMC_DEM_CORE_SOURCES PREPEND ${_dem}/)
+  add_library(thmc_lammps_dem STATIC ${THMC_DEM_CORE_SOURCES})
+  target_include_directories(thmc_lammps_dem PUBLIC ${_dem}/src)
+  target_link_libraries(thmc_lammps_dem PUBLIC thmc::thmc PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_features(thmc_lammps_dem PUBLIC cxx_std_17)
+  target_link_libraries(thmc_lammps_bonded_pair_test PRIVATE thmc_lammps_dem)
+  target_compile_definitions(thmc_lammps_bonded_pair_test PRIVATE THMC_TEST_DEM=1)
+  add_test(NAME ${_t}states_dem_round_trip COMMAND thmc_lammps_bonded_pair_test --gtest_filter=LammpsDemRoundTrip.*)
+  set_tests_properties(${_t}states_dem_round_trip PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+else()
+  add_test(NAME ${_t}states_dem_round_trip
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: the reference DEM's sources (${_dem}) or nlohmann-json (nlohmann-json3-dev) not found")
+  set_tests_properties(${_t}states_dem_round_trip PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
+
 add_executable(thmc_lammps_compare_tables compare_tables.cpp)
 target_compile_options(thmc_lammps_compare_tables PRIVATE ${_thmc_lammps_warnings})
 target_compile_features(thmc_lammps_compare_tables PRIVATE cxx_std_17)

@@ -20,6 +20,10 @@
 #include <mpi.h>
 
 #include <array>
+#include <cstdint>
+#include <iterator>
+#include <sstream>
+#include <type_traits>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -40,6 +44,9 @@
 #include "pair_thmc.h"
 #ifndef THMC_TEST_PLUGIN
 #include "thmc_lammps.h"
+#endif
+#if THMC_TEST_DEM
+#include "dem.hpp"  // the reference DEM (examples/dem), the other host of LammpsDemRoundTrip
 #endif
 #include "update.h"
 
@@ -483,6 +490,122 @@ TEST(LammpsBondedPairStates, TextStatesContinueTheRun) {
   EXPECT_LE(relative_error(whole[0].t2, r.forces.torque_j), 1e-12);
   std::remove(file.c_str());
 }
+
+#if THMC_TEST_DEM
+namespace {
+// The hosts number the spheres differently (LAMMPS: atom tags 1, 2; the DEM: particle indices 0,
+// 1): the file's ids shifted by `by`, as a converter between the two hosts would do.
+std::string renumbered(const std::string &text, const std::string &origin, std::int64_t by) {
+  std::istringstream in(text);
+  std::vector<thmc::ContactRecord<Model::State>> records = thmc::read_states<Model::State>(in, origin, "all");
+  for (auto &r : records) {
+    r.id_i += by;
+    r.id_j += by;
+  }
+  std::ostringstream out;
+  thmc::write_states(out, records, "all");
+  return out.str();
+}
+std::string read_text(const std::string &file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+// The reference DEM as the other host of the portable states: the pair's states written by LAMMPS
+// after `split` steps are read by the DEM, whose two particles follow the same prescribed motion;
+// the DEM steps the pair through the breakage of its bond, writes the states after `handover`
+// steps, and a fresh LAMMPS reads them and runs on. Every step's forces and torques, on either
+// host, equal those of the uninterrupted LAMMPS run to 1e-12 (the DEM is compiled apart from the
+// plugin, so not to the bit).
+TEST(LammpsDemRoundTrip, ABondedPairMovesToTheDemAndBack) {
+  static_assert(std::is_same_v<dem::State, Model::State>, "the DEM runs the pair's composition");
+  ASSERT_EQ(std::string(dem::Composition::name), "all");
+  constexpr int split = 300, handover = 700;
+  const std::string stem = (std::filesystem::temp_directory_path() / ("thmc_dem_trip_" + std::to_string(::getpid()))).string();
+  const std::string from_lammps = stem + "_lammps.txt", from_dem = stem + "_dem.txt";
+  recorded.clear();
+  LAMMPS *a = bonded_pair_lammps("");
+  a->input->one("fix form all thmc/form");
+  a->input->one("fix move all prescribe");
+  a->input->one("run " + std::to_string(split));
+  a->input->one("thmc/states write " + from_lammps);
+  recorded.clear();
+  a->input->one("run " + std::to_string(steps - split));
+  delete a;
+  const std::vector<Sample> whole = recorded;  // steps split + 1 .. steps
+
+  // The DEM: the two particles where LAMMPS had them, its own neighbour list with LAMMPS's skin.
+  dem::Config c;
+  c.particles = 2;
+  c.initial_solid_fraction = 0.01;                      // the generated pair is replaced below
+  c.prepare_friction = c.contact.particle.friction;     // the library's default, as pair_coeff * *
+  dem::Simulation sim(c);
+  const Kinematics k0 = motion((split + 1) * dt);
+  sim.set_particles({k0.x1, k0.x2}, {r1, r2}, V{-box, 0.0, 0.0}, V{box, box, box});
+  sim.rebuild_neighbours(2.0e-4);
+  sim.set_time_step(dt);
+  ASSERT_EQ(sim.contacts().size(), 1u);
+  sim.load_contacts(renumbered(read_text(from_lammps), from_lammps, -1), from_lammps);
+  ASSERT_TRUE(Model::bonded(sim.contacts()[0].state));
+  double worst_dem = 0;
+  int intact = 0, touching = 0;
+  for (int n = split + 1; n <= handover; ++n) {
+    const Kinematics k = motion(n * dt);
+    sim.set_position(0, k.x1);
+    sim.set_position(1, k.x2);
+    sim.set_velocity(0, k.v1, k.w1);
+    sim.set_velocity(1, k.v2, k.w2);
+    sim.compute_forces(false);
+    const Sample &s = whole[std::size_t(n - split - 1)];
+    ASSERT_EQ(s.step, n);
+    intact += Model::bonded(sim.contacts()[0].state) ? 1 : 0;
+    touching += thmc::norm(k.x2 - k.x1) < r1 + r2 ? 1 : 0;
+    for (double e : {relative_error(s.f1, sim.forces()[0]), relative_error(s.f2, sim.forces()[1]),
+                     relative_error(s.t1, sim.torques()[0]), relative_error(s.t2, sim.torques()[1])}) {
+      worst_dem = std::fmax(worst_dem, e);
+      EXPECT_LE(e, 1e-12) << "DEM, step " << n;
+    }
+  }
+  // The bond broke in the DEM, which kept its fate like that of a bond it had made itself, and the
+  // grains then collided there.
+  EXPECT_GE(intact, 20);
+  EXPECT_LE(intact, handover - split - 40);
+  EXPECT_GE(touching, 10);
+  ASSERT_EQ(sim.bonds().size(), 1u);
+  EXPECT_NE(sim.bonds()[0].fate, dem::Fate::intact());
+  {
+    std::ofstream out(from_dem);
+    out << renumbered(sim.contacts_text(), "the DEM's contacts", +1);
+  }
+
+  recorded.clear();
+  LAMMPS *b = bonded_pair_lammps("", handover * dt);
+  b->input->one("reset_timestep " + std::to_string(handover));
+  b->input->one("fix move all prescribe");
+  b->input->one("thmc/states read " + from_dem);
+  b->input->one("run " + std::to_string(steps - handover));
+  delete b;
+  ASSERT_EQ(recorded.size(), std::size_t(steps - handover));
+  double worst_back = 0;
+  for (std::size_t n = 0; n < recorded.size(); ++n) {
+    const Sample &s = whole[n + (handover - split)];
+    ASSERT_EQ(recorded[n].step, s.step);
+    for (double e : {relative_error(recorded[n].f1, V{s.f1[0], s.f1[1], s.f1[2]}),
+                     relative_error(recorded[n].t1, V{s.t1[0], s.t1[1], s.t1[2]}),
+                     relative_error(recorded[n].t2, V{s.t2[0], s.t2[1], s.t2[2]})}) {
+      worst_back = std::fmax(worst_back, e);
+      EXPECT_LE(e, 1e-12) << "LAMMPS after the DEM, step " << s.step;
+    }
+  }
+  std::printf("LAMMPS -> DEM -> LAMMPS: DEM steps %d-%d (bond intact for %d, then %s; %d touching), worst relative difference "
+              "%.3g; LAMMPS after the DEM, steps %d-%d, worst %.3g\n",
+              split + 1, handover, intact, dem::Fate::name(sim.bonds()[0].fate.code), touching, worst_dem, handover + 1, steps,
+              worst_back);
+  std::remove(from_lammps.c_str());
+  std::remove(from_dem.c_str());
+}
+#endif
 
 int main(int argc, char **argv) {
   MPI_Init(&argc, &argv);
