@@ -240,6 +240,9 @@ struct ContactLaw {
     // cleared, so its next step is a first step whether the host steps it meanwhile or skips it.
     auto idle = !(f.gap < L(0));
     if constexpr (has_bond) idle = idle && !lane::equal<L>(s.bond_status, BondStatus::intact);
+    // (Without a branch: under `if (lane::any(idle))` g++ 12.2 at -O2 and -O3 leaves a one-lane
+    // pack's breaking bond with its old rolling z and twisting moments, PairBatcher.EightLanesAndOneLane;
+    // not with -fno-ipa-modref, -fno-tree-pre or -fno-strict-aliasing.)
     s.normal = lane::select(idle, lane::zero3<L>(), s.normal);
     s.gap = lane::select(idle, L(0), s.gap);
     // Totals (eqs. 1-4): the shear forces act at the contact point; the moments act on i, their

@@ -439,15 +439,9 @@ TEST(LammpsBondedPairSizeEffect, WeibullEqualsTheLibrary) {
                   options_with(thmc::Normalisation::published));
 }
 
-}  // namespace
-
-// thmc/states (thmc/state_text.hpp): the pair's states written as text after `split` steps and
-// read into a fresh LAMMPS (no bond formation, the atoms where they were) continue the run with the
-// same forces and torques at every step; the file read by the library gives the pair's next step.
-TEST(LammpsBondedPairStates, TextStatesContinueTheRun) {
-  constexpr int split = 300;
-  const std::string file =
-      (std::filesystem::temp_directory_path() / ("thmc_states_" + std::to_string(::getpid()) + ".txt")).string();
+// The whole run with the pair's states written as text to `file` after `split` steps: the samples
+// of steps split + 1 .. steps.
+std::vector<Sample> run_writing_states(int split, const std::string &file) {
   recorded.clear();
   LAMMPS *a = bonded_pair_lammps("");
   a->input->one("fix form all thmc/form");
@@ -457,7 +451,32 @@ TEST(LammpsBondedPairStates, TextStatesContinueTheRun) {
   recorded.clear();
   a->input->one("run " + std::to_string(steps - split));
   delete a;
-  const std::vector<Sample> whole = recorded;
+  return recorded;
+}
+
+// A fresh LAMMPS (no bond formation, the atoms at their kinematics of step `from`) that reads the
+// states of `file` and runs to the end: the samples of steps from + 1 .. steps.
+std::vector<Sample> run_reading_states(int from, const std::string &file) {
+  recorded.clear();
+  LAMMPS *b = bonded_pair_lammps("", from * dt);
+  b->input->one("reset_timestep " + std::to_string(from));
+  b->input->one("fix move all prescribe");
+  b->input->one("thmc/states read " + file);
+  b->input->one("run " + std::to_string(steps - from));
+  delete b;
+  return recorded;
+}
+
+}  // namespace
+
+// thmc/states (thmc/state_text.hpp): the pair's states written as text after `split` steps and
+// read into a fresh LAMMPS (no bond formation, the atoms where they were) continue the run with the
+// same forces and torques at every step; the file read by the library gives the pair's next step.
+TEST(LammpsBondedPairStates, TextStatesContinueTheRun) {
+  constexpr int split = 300;
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("thmc_states_" + std::to_string(::getpid()) + ".txt")).string();
+  const std::vector<Sample> whole = run_writing_states(split, file);
 
   std::ifstream in(file);
   const auto records = thmc::read_states<Model::State>(in, file, "all");
@@ -466,20 +485,14 @@ TEST(LammpsBondedPairStates, TextStatesContinueTheRun) {
   EXPECT_EQ(records[0].id_j, 2);
   ASSERT_TRUE(Model::bonded(records[0].state)) << "the bond broke before the split: move it";
 
-  recorded.clear();
-  LAMMPS *b = bonded_pair_lammps("", split * dt);
-  b->input->one("reset_timestep " + std::to_string(split));
-  b->input->one("fix move all prescribe");
-  b->input->one("thmc/states read " + file);
-  b->input->one("run " + std::to_string(steps - split));
-  delete b;
-  ASSERT_EQ(recorded.size(), whole.size());
+  const std::vector<Sample> continued = run_reading_states(split, file);
+  ASSERT_EQ(continued.size(), whole.size());
   for (std::size_t n = 0; n < whole.size(); ++n) {
-    ASSERT_EQ(recorded[n].step, whole[n].step);
-    EXPECT_EQ(recorded[n].f1, whole[n].f1) << "step " << whole[n].step;
-    EXPECT_EQ(recorded[n].f2, whole[n].f2) << "step " << whole[n].step;
-    EXPECT_EQ(recorded[n].t1, whole[n].t1) << "step " << whole[n].step;
-    EXPECT_EQ(recorded[n].t2, whole[n].t2) << "step " << whole[n].step;
+    ASSERT_EQ(continued[n].step, whole[n].step);
+    EXPECT_EQ(continued[n].f1, whole[n].f1) << "step " << whole[n].step;
+    EXPECT_EQ(continued[n].f2, whole[n].f2) << "step " << whole[n].step;
+    EXPECT_EQ(continued[n].t1, whole[n].t1) << "step " << whole[n].step;
+    EXPECT_EQ(continued[n].t2, whole[n].t2) << "step " << whole[n].step;
   }
   // The library as the other host: the file's state, stepped with the next step's kinematics.
   const Kinematics k = motion((split + 1) * dt);
@@ -524,16 +537,7 @@ TEST(LammpsDemRoundTrip, ABondedPairMovesToTheDemAndBack) {
   constexpr int split = 300, handover = 700;
   const std::string stem = (std::filesystem::temp_directory_path() / ("thmc_dem_trip_" + std::to_string(::getpid()))).string();
   const std::string from_lammps = stem + "_lammps.txt", from_dem = stem + "_dem.txt";
-  recorded.clear();
-  LAMMPS *a = bonded_pair_lammps("");
-  a->input->one("fix form all thmc/form");
-  a->input->one("fix move all prescribe");
-  a->input->one("run " + std::to_string(split));
-  a->input->one("thmc/states write " + from_lammps);
-  recorded.clear();
-  a->input->one("run " + std::to_string(steps - split));
-  delete a;
-  const std::vector<Sample> whole = recorded;  // steps split + 1 .. steps
+  const std::vector<Sample> whole = run_writing_states(split, from_lammps);  // steps split + 1 .. steps
 
   // The DEM: the two particles where LAMMPS had them, its own neighbour list with LAMMPS's skin.
   dem::Config c;
@@ -579,21 +583,15 @@ TEST(LammpsDemRoundTrip, ABondedPairMovesToTheDemAndBack) {
     out << renumbered(sim.contacts_text(), "the DEM's contacts", +1);
   }
 
-  recorded.clear();
-  LAMMPS *b = bonded_pair_lammps("", handover * dt);
-  b->input->one("reset_timestep " + std::to_string(handover));
-  b->input->one("fix move all prescribe");
-  b->input->one("thmc/states read " + from_dem);
-  b->input->one("run " + std::to_string(steps - handover));
-  delete b;
-  ASSERT_EQ(recorded.size(), std::size_t(steps - handover));
+  const std::vector<Sample> back = run_reading_states(handover, from_dem);
+  ASSERT_EQ(back.size(), std::size_t(steps - handover));
   double worst_back = 0;
-  for (std::size_t n = 0; n < recorded.size(); ++n) {
+  for (std::size_t n = 0; n < back.size(); ++n) {
     const Sample &s = whole[n + (handover - split)];
-    ASSERT_EQ(recorded[n].step, s.step);
-    for (double e : {relative_error(recorded[n].f1, V{s.f1[0], s.f1[1], s.f1[2]}),
-                     relative_error(recorded[n].t1, V{s.t1[0], s.t1[1], s.t1[2]}),
-                     relative_error(recorded[n].t2, V{s.t2[0], s.t2[1], s.t2[2]})}) {
+    ASSERT_EQ(back[n].step, s.step);
+    for (double e : {relative_error(back[n].f1, V{s.f1[0], s.f1[1], s.f1[2]}),
+                     relative_error(back[n].t1, V{s.t1[0], s.t1[1], s.t1[2]}),
+                     relative_error(back[n].t2, V{s.t2[0], s.t2[1], s.t2[2]})}) {
       worst_back = std::fmax(worst_back, e);
       EXPECT_LE(e, 1e-12) << "LAMMPS after the DEM, step " << s.step;
     }
