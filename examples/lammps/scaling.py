@@ -50,8 +50,8 @@ def table(bytes_per_contact, ns_per_contact, cutoff):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--bytes", type=float, default=754.0, help="bytes per force-carrying contact (bench2025.sh)")
-    p.add_argument("--ns", type=float, default=84.0, help="ns per contact and step on 1 rank (bench2025.sh)")
+    p.add_argument("--bytes", type=float, default=753.0, help="bytes per force-carrying contact (bench2025.sh)")
+    p.add_argument("--ns", type=float, default=87.1, help="ns per contact and step on 1 rank (bench2025.sh)")
     p.add_argument("--cutoff", type=float, default=1.3e-3,
                    help="ghost cutoff in m (LAMMPS log: 'ghost atom cutoff'); pair cutoff + skin")
     p.add_argument("--markdown", action="store_true")
