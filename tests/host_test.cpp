@@ -472,8 +472,6 @@ TEST(ValidateState, RejectsOutOfRangeCodes) {
   EXPECT_NO_THROW(thmc::validate_state(t));
 }
 
-// ---- checked_step ----
-
 // ---- pairs a host skips while they are apart ----
 
 // Two hosts drive the same pair with the same prescribed motion: a pair turning about z that
@@ -517,6 +515,7 @@ void expect_skipping_changes_nothing(const typename Model::State& start, const c
   }
   EXPECT_GE(touches, 3) << label;    // it touched again after being apart, more than once
   EXPECT_GE(skipped, 300) << label;  // and was skipped for many steps in between
+  EXPECT_EQ(broke, Model::bonded(start) ? 1 : 0) << label;
   std::printf("%s: %d steps skipped, %d new touches, %d bonds broke\n", label, skipped, touches, broke);
 }
 
@@ -527,6 +526,8 @@ TEST(IdlePairs, SkippingAPairWhileItIsApartChangesNothing) {
   expect_skipping_changes_nothing<Full>(Full::create_bond(Full::State{}, thmc_test::test_bond(2e5, 1e-4, 0.01)),
                                         "full, a bond that breaks");
 }
+
+// ---- checked_step ----
 
 TEST(CheckedStep, ValidInputGivesTheKernelsResult) {
   const auto p = thmc::ContactParameters<double>{};

@@ -21,7 +21,6 @@
 
 #include <array>
 #include <cstdint>
-#include <iterator>
 #include <sstream>
 #include <type_traits>
 #include <cmath>
@@ -519,10 +518,6 @@ std::string renumbered(const std::string &text, const std::string &origin, std::
   thmc::write_states(out, records, "all");
   return out.str();
 }
-std::string read_text(const std::string &file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 }  // namespace
 
 // The reference DEM as the other host of the portable states: the pair's states written by LAMMPS
@@ -550,7 +545,7 @@ TEST(LammpsDemRoundTrip, ABondedPairMovesToTheDemAndBack) {
   sim.rebuild_neighbours(2.0e-4);
   sim.set_time_step(dt);
   ASSERT_EQ(sim.contacts().size(), 1u);
-  sim.load_contacts(renumbered(read_text(from_lammps), from_lammps, -1), from_lammps);
+  sim.load_contacts(renumbered(dem::read_file(from_lammps), from_lammps, -1), from_lammps);
   ASSERT_TRUE(Model::bonded(sim.contacts()[0].state));
   double worst_dem = 0;
   int intact = 0, touching = 0;
@@ -578,10 +573,7 @@ TEST(LammpsDemRoundTrip, ABondedPairMovesToTheDemAndBack) {
   EXPECT_GE(touching, 10);
   ASSERT_EQ(sim.bonds().size(), 1u);
   EXPECT_NE(sim.bonds()[0].fate, dem::Fate::intact());
-  {
-    std::ofstream out(from_dem);
-    out << renumbered(sim.contacts_text(), "the DEM's contacts", +1);
-  }
+  dem::write_atomically(from_dem, renumbered(sim.contacts_text(), "the DEM's contacts", +1));
 
   const std::vector<Sample> back = run_reading_states(handover, from_dem);
   ASSERT_EQ(back.size(), std::size_t(steps - handover));
